@@ -32,10 +32,10 @@ properties:
     description: K(φ) written as mesh_stiffness - tangent (eq. (30), default) or secant of the fit (29), or the exact LTCA tangent dF/dZ.
   fillet_foundation:
     type: string
-    enum: [sainsot, none]
+    enum: [sainsot, sainsot_rim, none]
     unit: "1"
     default: sainsot
-    description: Fillet-foundation compliance - Sainsot, Velex & Duverger (2004), or none.
+    description: "Fillet-foundation compliance - sainsot = Sainsot, Velex & Duverger (2004), a body clamped on its bore, including the body's torsional wind-up between bore and root circle (default: the dynamic model's bodies are rigid discs with no body-torsion spring, so the wind-up belongs in the mesh there); sainsot_rim = Sainsot minus the closed-form wind-up of that annulus (teeth and adjacent rim only, like-for-like with ISO 6336-1 c' for solid discs; docs/stiffness.md §2, §7); none = no foundation term."
   quadrature_nodes: {type: integer, minimum: 8, maximum: 400, unit: "1", default: 40, description: Gauss-Legendre nodes per tooth segment in the potential-energy integrals.}
   slices: {type: integer, minimum: 1, maximum: 100, unit: "1", default: 1, description: Independent strips across the face width in the LTCA (useful with lead crowning).}
   lead_crowning: {type: number, minimum: 0, unit: m, default: 0.0, description: Parabolic lead crowning C_c at the face ends (separation C_c (2z/B)²).}

@@ -91,12 +91,13 @@ class MeshPositions:
 
 
 def pair_compliance(pair: GearPair, pos: MeshPositions, *, friction: float = 0.0,
-                    width: float | None = None, fillet_foundation: bool = True,
+                    width: float | None = None, fillet_foundation: bool | str = True,
                     nodes: int = 40) -> np.ndarray:
     """Linear (tooth) compliance q_j(φ) = 1/k_s + 1/k_p (m/N) of each pair, shape
     (pairs, phases), for a contact line of ``width`` (default the face width) and Coulomb
     friction of magnitude ``friction`` with direction λ_j(φ) (eq. (10)); NaN out of
-    contact."""
+    contact.  ``fillet_foundation``: a ``stiffness.fillet_foundation`` value (or bool),
+    see :func:`.potential_energy.tooth_compliance`."""
     width = pair.face_width if width is None else width
     q = np.full(pos.in_contact.shape, np.nan)
     kw = dict(face_width=width, youngs_modulus=pair.youngs_modulus,

@@ -38,11 +38,36 @@ circle, so a larger bore is stiffer (docs/stiffness.md §2).  With friction the 
 F' = F sqrt(1 + μ²) acts at β' = atan2(F_a, F_b); the term is evaluated for that
 resultant and rescaled to the normal load: 1/k_f,μ = (1 + μ²) 1/k_f(β', u_f(β')).
 
+``fillet_foundation = "sainsot_rim"`` (:func:`body_windup_compliance`) subtracts from this
+term the torsional wind-up of the body annulus r_int < r < r_f clamped at the bore.  The
+annulus carries the torque T of the tooth load about the gear axis by the shear stress
+τ(r) = T / (2π r² B); its strain energy is
+
+    U = ∫ τ² / (2G) · 2π r B dr = T² / (2 K_t),   1/K_t = (1/r_int² − 1/r_f²) / (4π G B)
+
+(equivalently the rim turns by ψ = T/K_t, from r dψ/dr = τ/G).  T is the moment of the
+resultant about the axis: its line crosses the centre line at r_f + u_f(β') and makes
+the angle β' with the perpendicular to it, so T = F' (r_f + u_f(β')) cos β'
+= x_c F_b − h_c F_a = F (r_b + μλ ρ) (the normal force along the line of action has the
+arm r_b, the friction force μλF along the profile the arm ρ = the friction arm of
+eq. (8)).  As a compliance of the normal load (U = F²/(2k), like every term here):
+
+    1/k_w = (1 + μ²) [(r_f + u_f(β')) cos β']² / K_t = (r_b + μλ ρ)² / K_t,
+
+i.e. the wind-up transforms with the resultant exactly as the Sainsot term does, and at
+μ = 0 it is E B/k_w = 2(1+ν)/(4π) r_b² (1/r_int² − 1/r_f²), ~35 % of Sainsot's term for
+the default bore (docs/stiffness.md §2).  Why it is an option and not the default: the
+dynamic model's bodies are rigid discs whose rotation is measured at the shaft and it
+has no separate body-torsion spring, so there the wind-up belongs in the mesh compliance
+(``sainsot``, default); ``sainsot_rim`` (teeth plus the adjacent rim) is what compares
+like-for-like with ISO 6336-1's c' for solid discs (docs/stiffness.md §7).
+
 All functions are vectorised over contact positions; inputs and outputs in SI.
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -124,8 +149,25 @@ class ToothProfile:
         return x, h, w
 
 
+#: Values of ``stiffness.fillet_foundation``.
+FOUNDATION_MODELS = ("sainsot", "sainsot_rim", "none")
+
+
+def foundation_model(value) -> str:
+    """The foundation model name for ``stiffness.fillet_foundation`` (True/False are
+    accepted as ``"sainsot"``/``"none"`` for callers of the earlier boolean flag)."""
+    if value is True:
+        return "sainsot"
+    if value is False:
+        return "none"
+    if value not in FOUNDATION_MODELS:
+        raise ConfigError(f"key 'stiffness.fillet_foundation': value {value!r}; allowed: "
+                          + ", ".join(FOUNDATION_MODELS))
+    return value
+
+
 def tooth_compliance(tooth: ToothGeometry, rho, *, face_width: float, youngs_modulus: float,
-                     poisson_ratio: float, friction=0.0, fillet_foundation: bool = True,
+                     poisson_ratio: float, friction=0.0, fillet_foundation: bool | str = True,
                      nodes: int = 40) -> dict[str, np.ndarray]:
     """Compliances 1/k (m/N) of one tooth loaded at curvature radius ρ (m).
 
@@ -136,12 +178,16 @@ def tooth_compliance(tooth: ToothGeometry, rho, *, face_width: float, youngs_mod
         L_s or L_p of eq. (8) (m).
     face_width : B (m) of the (slice of the) tooth.
     friction : signed friction coefficient μ λ (1), scalar or per position.
-    fillet_foundation : include the Sainsot (2004) foundation term.
+    fillet_foundation : ``"sainsot"`` (or True) for the Sainsot (2004) foundation term,
+        ``"sainsot_rim"`` for that term minus the body's torsional wind-up
+        (:func:`body_windup_compliance`), ``"none"`` (or False) for none.
     nodes : Gauss-Legendre nodes per segment.
 
-    Returns a dict with ``bending``, ``shear``, ``axial``, ``foundation`` and ``total``
-    compliances (m/N), each shaped like ``rho``.
+    Returns a dict with ``bending``, ``shear``, ``axial``, ``foundation`` (as used, i.e.
+    with the wind-up subtracted for ``sainsot_rim``) and ``total`` compliances (m/N), each
+    shaped like ``rho``.
     """
+    model = foundation_model(fillet_foundation)
     rho = np.atleast_1d(np.asarray(rho, dtype=float))
     mu = np.broadcast_to(np.asarray(friction, dtype=float), rho.shape)
     E, B = youngs_modulus, face_width
@@ -160,9 +206,13 @@ def tooth_compliance(tooth: ToothGeometry, rho, *, face_width: float, youngs_mod
         "shear": np.sum(w * SHEAR_COEFFICIENT * cb[:, None] ** 2 / (G * area), axis=1),
         "axial": np.sum(w * ca[:, None] ** 2 / (E * area), axis=1),
     }
-    if fillet_foundation:
+    if model != "none":
         out["foundation"] = foundation_compliance(prof, beta, xc, hc, mu, face_width=B,
                                                   youngs_modulus=E)
+        if model == "sainsot_rim":
+            windup = body_windup_compliance(prof, beta, xc, hc, mu, face_width=B,
+                                            youngs_modulus=E, poisson_ratio=poisson_ratio)
+            out["foundation"] = rim_foundation(out["foundation"], windup, tooth)
     else:
         out["foundation"] = np.zeros_like(rho)
     out["total"] = out["bending"] + out["shear"] + out["axial"] + out["foundation"]
@@ -206,3 +256,52 @@ def foundation_compliance(prof: ToothProfile, beta, xc, hc, mu, *, face_width: f
     base = np.cos(beta_r) ** 2 / (youngs_modulus * face_width) * (
         L * ratio ** 2 + M * ratio + P * (1.0 + Q * np.tan(beta_r) ** 2))
     return (1.0 + np.asarray(mu) ** 2) * base
+
+
+def annulus_torsion_compliance(inner_radius: float, outer_radius: float, *, face_width: float,
+                               shear_modulus: float) -> float:
+    """1/K_t (rad/(N m)) of an annulus r_int < r < r_o of width B clamped at r_int and
+    twisted by a torque at r_o: (1/r_int² − 1/r_o²) / (4π G B) (module docstring)."""
+    return (1.0 / inner_radius ** 2 - 1.0 / outer_radius ** 2) / (4.0 * math.pi * shear_modulus
+                                                                  * face_width)
+
+
+def body_windup_compliance(prof: ToothProfile, beta, xc, hc, mu, *, face_width: float,
+                           youngs_modulus: float, poisson_ratio: float) -> np.ndarray:
+    """Torsional wind-up of the gear body between bore and root circle per unit normal
+    load (m/N): 1/k_w = (1 + μ²) [(r_f + u_f(β')) cos β']² / K_t, the energy of the
+    annulus under the moment of the friction-rotated resultant about the gear axis
+    (= F (r_b + μλ ρ)); derivation in the module docstring.  ``mu`` is the signed μλ."""
+    t = prof.tooth
+    rf, r_int = t.root_radius, t.rim_radius
+    if not 0.0 < r_int < rf:
+        ratio = r_int / t.pitch_radius
+        raise ConfigError(f"key 'gear.bore_ratio': value {ratio:g} puts the bore "
+                          f"(r_int = {r_int:.6g} m) outside the root circle (r_f = {rf:.6g} m) "
+                          f"of the {t.teeth}-tooth gear; the body wind-up of "
+                          f"stiffness.fillet_foundation = sainsot_rim needs 0 < r_int < r_f")
+    shear = youngs_modulus / (2.0 * (1.0 + poisson_ratio))
+    c_t = annulus_torsion_compliance(r_int, rf, face_width=face_width, shear_modulus=shear)
+    mu = np.asarray(mu, dtype=float)
+    cb = np.cos(beta) + mu * np.sin(beta)
+    ca = np.sin(beta) - mu * np.cos(beta)
+    beta_r = np.arctan2(ca, cb)
+    arm = (rf + load_line_arm(xc, hc, beta_r, rf)) * np.cos(beta_r)
+    return (1.0 + mu ** 2) * arm ** 2 * c_t
+
+
+def rim_foundation(sainsot, windup, tooth: ToothGeometry) -> np.ndarray:
+    """Sainsot's compliance minus the body wind-up (m/N), refusing a result ≤ 0."""
+    rest = np.asarray(sainsot) - np.asarray(windup)
+    if not np.all(rest > 0.0):
+        i = int(np.argmin(rest))
+        ratio = tooth.rim_radius / tooth.pitch_radius
+        raise ConfigError(
+            f"key 'stiffness.fillet_foundation': value 'sainsot_rim' leaves a fillet-foundation "
+            f"compliance ≤ 0 for the {tooth.teeth}-tooth gear with gear.bore_ratio = {ratio:g} "
+            f"(h_f = r_f/r_int = {tooth.root_radius / tooth.rim_radius:.4g}): the body wind-up "
+            f"{float(np.ravel(windup)[i]):.4g} m/N exceeds Sainsot's term "
+            f"{float(np.ravel(sainsot)[i]):.4g} m/N (at such h_f, near or beyond the top of its "
+            f"fitted range, Sainsot's fit grows more slowly with h_f than the annulus wind-up); "
+            f"allowed: a larger gear.bore_ratio or stiffness.fillet_foundation = sainsot")
+    return rest

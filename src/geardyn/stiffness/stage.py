@@ -66,7 +66,7 @@ def compute_mesh_stiffness(config: Mapping) -> xr.Dataset:
     fit_loads = fractions * load
     mus = friction_list(st)
     definition = st["stiffness_definition"]
-    fillet = st["fillet_foundation"] == "sainsot"
+    fillet = st["fillet_foundation"]   # sainsot | sainsot_rim | none
 
     out = {k: [] for k in ("k", "k_tan", "k_exact", "k_secant", "share", "te", "a", "b", "c",
                            "mean", "amp", "psi", "te_fit", "z_fit")}
