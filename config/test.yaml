@@ -7,6 +7,10 @@ solver:
   transient_periods: 60
   recorded_periods: 24
 
+# Record extension of values whose indicators disagree (docs/analysis.md §4.3), kept short.
+analysis:
+  extend_record: [120]
+
 # Fig. 9: bifurcation vs dimensionless speed, b_h = 40 µm, supports 10 µm, ζ = 0.05.
 # Fig. 11: vs half backlash at Ω = 2.4. Fig. 13: vs μ0 at Ω = 2.4 for ζ = 0.05, 0.07, 0.09
 # (the paper does not state Fig. 13's backlash: the default 40 µm is used).

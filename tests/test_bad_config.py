@@ -151,6 +151,14 @@ CASES = [
     ("friction_negative", {"friction.coefficient": -0.1},
      ["friction.coefficient", "-0.1", ">= 0"]),
     ("figure_dpi_too_low", {"figures.dpi": 10}, ["figures.dpi", "10", ">= 50"]),
+    # -- record extension (docs/analysis.md §4.3) ----------------------------------------------
+    ("extend_record_not_increasing", {"analysis.extend_record": [200, 100]},
+     ["analysis.extend_record", "[200, 100]", "strictly increasing"]),
+    ("extend_record_not_longer_than_record",
+     {"analysis.extend_record": [100], "solver.recorded_periods": 200},
+     ["analysis.extend_record", "[100]", "solver.recorded_periods", "200"]),
+    ("extend_record_too_short", {"analysis.extend_record": [10]},
+     ["analysis.extend_record", "10", ">= 30"]),
 ]
 
 def _params():

@@ -199,6 +199,12 @@ def check_semantics(config: Mapping) -> None:
                             f"cover μ0 = {max(used):g} used by the study with "
                             "'dynamics.mesh_stiffness.friction_dependent' true; allowed: a list "
                             "reaching the largest μ0")
+    ext = list(config.get("analysis", {}).get("extend_record", []))
+    recorded = config.get("solver", {}).get("recorded_periods", 0)
+    if ext and (ext[0] <= recorded or any(b <= a for a, b in zip(ext, ext[1:]))):
+        problems.append(f"key 'analysis.extend_record': value {ext!r} must be strictly "
+                        f"increasing and longer than 'solver.recorded_periods' = {recorded!r}; "
+                        "allowed: e.g. [2000, 10000], or [] (never extend)")
     backlash = config.get("backlash", {})
     if backlash.get("model") == "fractal" and backlash.get("fractal", {}).get("variant") == "hunting":
         problems.append("key 'backlash.fractal.variant': value 'hunting' is not available to the "

@@ -63,7 +63,7 @@ def test_dry_run_builds_the_dag(configfile):
     jobs = _jobs(proc.stdout + proc.stderr)
     cfg = yaml.safe_load((REPO / configfile).read_text())
     n_chunks = sum(s["chunks"] for s in cfg["sweeps"].values())
-    assert jobs["sweep_chunk"] == n_chunks
+    assert jobs["sweep_chunk"] == jobs["analyse_chunk"] == n_chunks
     assert jobs["assemble_sweep"] == len(cfg["sweeps"])
     assert jobs["trajectory"] == len(cfg["cases"])
     assert FIGURES <= set(jobs)
@@ -88,7 +88,18 @@ def test_editing_one_sweep_reruns_only_that_sweep(reference_run, workflow_repo):
         cfg["sweeps"]["fig09b"]["stop"] = 3.4
     jobs = _dry(workflow_repo, _edited(workflow_repo, edit))
     chunks = yaml.safe_load((workflow_repo / "config/test.yaml").read_text())["sweeps"]["fig09b"]["chunks"]
-    assert jobs == {"sweep_chunk": chunks, "assemble_sweep": 1, "regimes": 1, "fig09": 1, "all": 1}
+    assert jobs == {"sweep_chunk": chunks, "analyse_chunk": chunks, "assemble_sweep": 1,
+                    "regimes": 1, "fig09": 1, "all": 1}
+
+
+def test_editing_the_analysis_reruns_the_analyses_not_the_integrations(reference_run,
+                                                                       workflow_repo, study):
+    def edit(cfg):
+        cfg.setdefault("analysis", {})["lle_tol"] = 0.02
+    jobs = _dry(workflow_repo, _edited(workflow_repo, edit))
+    n_chunks = sum(study.config["sweeps"][s]["chunks"] for s in study.sweeps)
+    assert jobs == {"analyse_chunk": n_chunks, "assemble_sweep": len(study.sweeps),
+                    "regimes": 1, **{f: 1 for f in ("fig09", "fig11", "fig13")}, "all": 1}
 
 
 def test_editing_the_lubricant_reruns_the_friction_table_and_fig06(reference_run, workflow_repo):
@@ -114,7 +125,8 @@ def test_editing_the_kernel_reruns_the_integrations(reference_run, workflow_repo
     finally:
         kernel.write_text(original)
     n_chunks = sum(study.config["sweeps"][s]["chunks"] for s in study.sweeps)
-    assert jobs == {"sweep_chunk": n_chunks, "trajectory": len(study.cases),
+    assert jobs == {"sweep_chunk": n_chunks, "analyse_chunk": n_chunks,
+                    "trajectory": len(study.cases),
                     "assemble_sweep": len(study.sweeps), "regimes": 1,
                     **{f: 1 for f in ("fig09", "fig10", "fig11", "fig12", "fig13", "fig14")},
                     "all": 1}

@@ -244,8 +244,10 @@ def test_slurm_run_failure_rerun_and_identical_data(workflow_repo, study, slurm_
     # being remade; nothing for changed params, code or mtimes.
     assert reasons and set(reasons) <= MISSING_REASONS, f"rerun reasons: {reasons}"
     assert all(c in dry.stdout for c in missing), dry.stdout[-3000:]
-    # One sweep + one case: the missing chunks and the sweep's assembly, nothing else.
-    assert planned == {"sweep_chunk": len(missing), "assemble_sweep": 1}, dry.stdout[-3000:]
+    # One sweep + one case: the missing chunks, their analyses and the sweep's assembly,
+    # nothing else.
+    assert planned == {"sweep_chunk": len(missing), "analyse_chunk": len(missing),
+                       "assemble_sweep": 1}, dry.stdout[-3000:]
 
     # ... runs exactly those jobs, and leaves finished outputs untouched.
     rerun = _run(cmd, workflow_repo, slurm_env)

@@ -59,6 +59,9 @@ CASES = config["cases"]
 DYNAMICS_CODE = code_digest("dynamics", "geometry.py", "io.py", "backlash.py",
                             *(["friction/table.py"] if config["friction"]["model"] == "ehl" else []))
 
+ANALYSIS_CODE = code_digest("dynamics", "geometry.py", "io.py", "backlash.py", "analysis",
+                            *(["friction/table.py"] if config["friction"]["model"] == "ehl" else []))
+
 
 def model_params():
     """The config an integration depends on, and nothing else (narrow reruns)."""
@@ -83,8 +86,9 @@ def dynamics_inputs(wildcards):
     return inputs
 
 
-def chunk_files(name):
-    return [f"{OUT}/sweeps/{name}/chunk{k:03d}.nc" for k in range(SWEEPS[name]["chunks"])]
+def chunk_files(name, kind="chunk"):
+    """Per-chunk files of a sweep: integrations (``chunk``) or their ``indicators``."""
+    return [f"{OUT}/sweeps/{name}/{kind}{k:03d}.nc" for k in range(SWEEPS[name]["chunks"])]
 
 
 # ---- figures ----------------------------------------------------------------------

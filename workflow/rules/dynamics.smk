@@ -28,17 +28,46 @@ rule sweep_chunk:
         "../scripts/sweep_chunk.py"
 
 
+rule analyse_chunk:
+    message:
+        "Sweep {wildcards.sweep}: regime indicators of chunk {wildcards.chunk}"
+    input:
+        unpack(dynamics_inputs),
+        chunk=f"{OUT}/sweeps/{{sweep}}/chunk{{chunk}}.nc",
+    output:
+        f"{OUT}/sweeps/{{sweep}}/indicators{{chunk}}.nc",
+    wildcard_constraints:
+        chunk="[0-9]{3}",
+    params:
+        model=model_params(),
+        sweep=lambda w: SWEEPS[w.sweep],
+        analysis=config["analysis"],
+        code=ANALYSIS_CODE,
+    log:
+        f"{OUT}/logs/sweeps/{{sweep}}/indicators{{chunk}}.log",
+    benchmark:
+        f"{OUT}/benchmarks/sweeps/{{sweep}}/indicators{{chunk}}.tsv"
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=30,
+    conda:
+        CONDA_ENV
+    script:
+        "../scripts/analyse_chunk.py"
+
+
 rule assemble_sweep:
     message:
         "Sweep {wildcards.sweep}: assembling chunks into the bifurcation dataset"
     input:
-        lambda w: chunk_files(w.sweep),
+        chunks=lambda w: chunk_files(w.sweep),
+        indicators=lambda w: chunk_files(w.sweep, "indicators"),
     output:
         f"{OUT}/datasets/bifurcation_{{sweep}}.nc",
     params:
         sweep=lambda w: SWEEPS[w.sweep],
-        analysis=config["analysis"],
-        code=code_digest("dynamics/sweep.py", "io.py", "analysis"),
+        code=code_digest("dynamics/sweep.py", "io.py"),
     log:
         f"{OUT}/logs/assemble_{{sweep}}.log",
     threads: 1

@@ -1,4 +1,4 @@
-description: Regime indicators (docs/analysis.md). Changing them reruns the sweep assembly and what follows, not the integrations.
+description: Regime indicators (docs/analysis.md). Changing them reruns the chunk analyses (analyse_chunk), the sweep assembly and what follows, not the integrations.
 type: object
 additionalProperties: false
 properties:
@@ -9,3 +9,9 @@ properties:
   k01_high: {type: number, minimum: 0, maximum: 1, unit: "1", default: 0.8, description: 0–1 test K above this reads chaotic.}
   k01_n_c: {type: integer, minimum: 10, unit: "1", default: 100, description: Number of random frequencies c of the 0–1 test.}
   k01_seed: {type: integer, minimum: 0, unit: "1", default: 0, description: Seed of the 0–1 test's frequencies (deterministic).}
+  extend_record:
+    type: array
+    items: {type: integer, minimum: 30}
+    unit: "1"
+    default: [2000, 10000]
+    description: "Record lengths (mesh periods), tried in order, for a value whose indicators disagree on the recorded periods: the value is continued from its final state and analysed again on the longer record (docs/analysis.md §4.3). Strictly increasing; [] never extends. Changing it reruns the chunk analyses, not the integrations."

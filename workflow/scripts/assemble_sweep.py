@@ -1,19 +1,18 @@
-"""Join the chunks of one sweep and add the analysis indicators (rule assemble_sweep)."""
+"""Join the chunks of one sweep and their indicators (rule assemble_sweep)."""
 import json
 
-from geardyn.analysis import AnalysisSettings, sweep_indicators
 from geardyn.dynamics.sweep import assemble
 from geardyn.io import read_dataset, write_dataset
 from geardyn.logs import log_to
 
 with log_to(snakemake.log[0]) as log:
-    parts = [read_dataset(p) for p in snakemake.input]
-    ds = assemble(parts)
-    settings = AnalysisSettings.from_mapping(snakemake.params.analysis)
-    ds = ds.assign(sweep_indicators(ds, settings=settings).data_vars)
+    parts = [read_dataset(p) for p in snakemake.input.chunks]
+    analysed = [read_dataset(p) for p in snakemake.input.indicators]
+    # the indicators' λ1 (over record_periods) supersedes the chunks' (stored record)
+    ds = assemble(parts).drop_vars("lle").assign(assemble(analysed).data_vars)
     log.info("assembled %d chunks, %d values; indicators agree on %.1f %%", len(parts),
              ds.sizes["value"], 100 * float(ds["indicators_agree"].mean()))
     write_dataset(ds, snakemake.output[0],
                   title=f"Bifurcation diagram data, sweep {snakemake.wildcards.sweep}",
-                  config=json.loads(parts[0].attrs["config_json"]),
+                  config=json.loads(analysed[0].attrs["config_json"]),
                   solver=json.loads(parts[0].attrs["solver_json"]))

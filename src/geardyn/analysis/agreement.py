@@ -6,6 +6,10 @@
 and λ1 stored in the dataset are reused) and prints, per sweep, the fraction of
 non-diverged values on which the indicators agree with the plain 0–1 test and with the
 band-aware one, and the classes of the remaining disagreements.  Nothing is written.
+
+The recomputation sees only the stored record (``solver.recorded_periods``); the column
+``stored`` is the dataset's own ``indicators_agree``, which for the values listed under
+``extended`` comes from a longer record (``record_periods``, docs/analysis.md §4.3).
 """
 
 from __future__ import annotations
@@ -63,7 +67,9 @@ def agreement_summary(ds, *, observable: str = "x_sp",
            "stored": (float(ds["indicators_agree"].values[ok].mean())
                       if "indicators_agree" in ds else float("nan")),
            "plain": float(agree_plain[ok].mean()), "band_aware": float(agree[ok].mean()),
-           "banded": int((ok & banded).sum())}
+           "banded": int((ok & banded).sum()),
+           "extended": (int((ds["record_periods"].values > ds.sizes["period"]).sum())
+                        if "record_periods" in ds else 0)}
     out.update({key: int(m.sum()) for key, m in masks.items()})
     return out
 
@@ -78,7 +84,7 @@ def main(argv=None) -> int:
     ap.add_argument("--json", action="store_true", help="print one JSON line per sweep")
     args = ap.parse_args(argv)
     if not args.json:
-        print(f"{'sweep':8s} {'n':>5s} {'stored':>7s} {'plain':>7s} {'band':>7s} {'banded':>6s} "
+        print(f"{'sweep':8s} {'n':>5s} {'stored':>7s} {'plain':>7s} {'band':>7s} {'banded':>6s} {'extended':>8s} "
               + " ".join(f"{key:>19s}" for key, _ in CATEGORIES))
     for path in args.datasets:
         s = agreement_summary(read_dataset(path), observable=args.observable)
@@ -86,7 +92,7 @@ def main(argv=None) -> int:
             print(json.dumps(s))
             continue
         print(f"{s['sweep']:8s} {s['n']:5d} {100 * s['stored']:6.1f}% {100 * s['plain']:6.1f}% "
-              f"{100 * s['band_aware']:6.1f}% {s['banded']:6d} "
+              f"{100 * s['band_aware']:6.1f}% {s['banded']:6d} {s['extended']:8d} "
               + " ".join(f"{s[key]:19d}" for key, _ in CATEGORIES), flush=True)
     return 0
 

@@ -38,8 +38,14 @@ class AnalysisSettings:
     k01_high: float = DEFAULT_K01_HIGH
     k01_n_c: int = 100
     k01_seed: int = 0
+    extend_record: tuple = (2000, 10000)
 
     def __post_init__(self):
+        object.__setattr__(self, "extend_record", tuple(int(n) for n in self.extend_record))
+        ext = self.extend_record
+        if any(n < 30 for n in ext) or any(b <= a for a, b in zip(ext, ext[1:])):
+            raise ConfigError(f"analysis.extend_record = {list(ext)!r}: must be strictly "
+                              "increasing record lengths of at least 30 mesh periods")
         checks = {
             "period_rel_tol": (self.period_rel_tol, 0 < self.period_rel_tol < 1, "in (0, 1)"),
             "max_period": (self.max_period, 1 <= self.max_period <= MAX_PERIOD,
@@ -98,8 +104,8 @@ class Indicators:
 
 
 def analyse_poincare(points, *, lle: float = float("nan"), observable: int = 0,
-                     diverged: bool = False, settings: AnalysisSettings = AnalysisSettings()
-                     ) -> Indicators:
+                     diverged: bool = False, settings: AnalysisSettings = AnalysisSettings(),
+                     n_distinct: int | None = None) -> Indicators:
     """Indicators of one value from its Poincaré points.
 
     Parameters
@@ -108,6 +114,8 @@ def analyse_poincare(points, *, lle: float = float("nan"), observable: int = 0,
     lle : largest Lyapunov exponent per mesh period (NaN: not computed).
     observable : state column used for the 0–1 test (default 0, X̄_sp).
     diverged : the integration diverged (or the points are non-finite).
+    n_distinct : the distinct-point count to report instead of counting (the count is
+        O(N²) on a chaotic record; an extended record reports the stored record's count).
 
     The 0–1 test is band-aware (docs/analysis.md §4.1): when the strict period test fails
     but the points visit p ≥ 2 disjoint bands cyclically (:func:`band_period`) and there
@@ -123,7 +131,8 @@ def analyse_poincare(points, *, lle: float = float("nan"), observable: int = 0,
         period, n_distinct = 0, 0
     else:
         period = detect_period(x, settings.period_rel_tol, settings.max_period)
-        n_distinct = count_distinct(x, settings.period_rel_tol)
+        if n_distinct is None:
+            n_distinct = count_distinct(x, settings.period_rel_tol)
         if x.shape[0] >= 30:
             phi = x[:, observable]
             k_plain = zero_one_test(phi, n_c=settings.k01_n_c, seed=settings.k01_seed)

@@ -41,6 +41,28 @@ def frequencies(n_c: int = 100, seed: int = 0) -> np.ndarray:
     return np.sort(rng.uniform(C_RANGE[0], C_RANGE[1], size=n_c))
 
 
+def _mean_square_displacement(z: np.ndarray, n_cut: int) -> np.ndarray:
+    """M_c(n) = ⟨|z(j + n) − z(j)|²⟩_j, n = 1 … n_cut, for each row of z = p_c + i q_c.
+
+    |z_{j+n} − z_j|² = |z_{j+n}|² + |z_j|² − 2 Re(z_{j+n} z̄_j): the two norm sums are
+    cumulative sums and the cross term is the autocorrelation of z, computed by FFT (zero
+    padded, so not circular), O(N log N) per frequency instead of O(N n_cut).  Equal to
+    the direct average to round-off (tests/analysis/test_zero_one.py).
+    """
+    import scipy.fft
+
+    n = z.shape[1]
+    size = scipy.fft.next_fast_len(2 * n)
+    f = scipy.fft.fft(z, size, axis=1)
+    acf = scipy.fft.ifft(f * np.conj(f), axis=1)[:, 1:n_cut + 1].real   # Σ_j z_{j+n} z̄_j
+    a2 = np.abs(z) ** 2
+    c2 = np.concatenate([np.zeros((z.shape[0], 1)), np.cumsum(a2, axis=1)], axis=1)
+    lags = np.arange(1, n_cut + 1)
+    head = c2[:, n - lags]                     # Σ_{j < N−n} |z_j|²
+    tail = c2[:, n:n + 1] - c2[:, lags]        # Σ_{j ≥ n} |z_j|²
+    return (head + tail - 2.0 * acf) / (n - lags)
+
+
 def k_statistics(series, c: np.ndarray, n_cut: int | None = None) -> np.ndarray:
     """K_c for each frequency in ``c`` (GM09 eq. (3.1)); ``n_cut`` defaults to N // 10."""
     phi = np.asarray(series, dtype=float)
@@ -52,14 +74,9 @@ def k_statistics(series, c: np.ndarray, n_cut: int | None = None) -> np.ndarray:
                          "(the 0-1 test needs N >= 30)")
     j = np.arange(1, n + 1)
     c = np.asarray(c, dtype=float)[:, None]
-    p = np.cumsum(phi * np.cos(j * c), axis=1)          # (n_c, N)
-    q = np.cumsum(phi * np.sin(j * c), axis=1)
+    z = np.cumsum(phi * np.exp(1j * j * c), axis=1)     # p_c + i q_c, (n_c, N)
+    msd = _mean_square_displacement(z, n_cut)
     lags = np.arange(1, n_cut + 1)
-    msd = np.empty((c.shape[0], n_cut))
-    for i, lag in enumerate(lags):
-        dp = p[:, lag:] - p[:, :-lag]
-        dq = q[:, lag:] - q[:, :-lag]
-        msd[:, i] = np.mean(dp * dp + dq * dq, axis=1)
     mean = phi.mean()
     v_osc = mean**2 * (1.0 - np.cos(lags[None, :] * c)) / (1.0 - np.cos(c))
     d = msd - v_osc

@@ -51,6 +51,7 @@ def solver_settings(config) -> dict:
 
 
 def run_sweep(args) -> int:
+    from .analyse import analyse_chunk
     from .sweep import assemble, sweep_chunk
 
     config = load_config(args.config, args.set)
@@ -60,11 +61,13 @@ def run_sweep(args) -> int:
     sweep = config["sweeps"][args.sweep]
     n = args.of or sweep["chunks"]
     ks = [args.chunk] if args.chunk is not None else range(n)
-    parts = [sweep_chunk(config, args.sweep, k, n, _upstream(args.mesh_stiffness),
-                         _upstream(args.friction_table)) for k in ks]
+    up = _upstream(args.mesh_stiffness), _upstream(args.friction_table)
+    parts = [sweep_chunk(config, args.sweep, k, n, *up) for k in ks]
+    # as the workflow's analyse_chunk + assemble_sweep: indicators per chunk, then join
+    parts = [p.drop_vars("lle").assign(analyse_chunk(p, config, *up).data_vars) for p in parts]
     ds = parts[0] if len(parts) == 1 else assemble(parts)
     write_dataset(ds, args.out, title=f"Bifurcation sweep {args.sweep}",
-                  config={**subtree(config, *MODEL_SECTIONS), "sweep": sweep},
+                  config={**subtree(config, *MODEL_SECTIONS, "analysis"), "sweep": sweep},
                   solver=solver_settings(config))
     return 0
 
@@ -73,17 +76,16 @@ def point_payload(config, mesh_stiffness=None, friction_table=None) -> dict:
     """The ``geardyn point`` summary (also used by tests)."""
     from .sweep import point, point_summary
 
-    from ..analysis import COUPLED_STATES, AnalysisSettings, analyse_poincare
-    from .parameters import STATE_NAMES
+    from ..analysis import AnalysisSettings
+    from .analyse import analyse_point
 
     model, res = point(config, mesh_stiffness=mesh_stiffness, friction_table=friction_table)
     out = point_summary(model, res)
-    coupled = [STATE_NAMES.index(s) for s in COUPLED_STATES]
-    ind = analyse_poincare(res.poincare[0][:, coupled], lle=float(res.lle[0]),
-                           diverged=bool(res.status[0]),
-                           settings=AnalysisSettings.from_mapping(config.get("analysis")))
+    ind, periods = analyse_point(model, res, config["solver"],
+                                 AnalysisSettings.from_mapping(config.get("analysis")))
     out.update(ind.as_json())
     out["n_poincare_distinct"] = ind.n_distinct
+    out["record_periods"] = periods
     return out
 
 

@@ -60,7 +60,8 @@ def run_chains(base: GearModel, parameter: str, chains: Sequence[Sequence[float]
 
     ``chains[c]`` is the sequence of parameter values (SI units) chain c visits.  Chains
     shorter than the longest are left-padded with their first value (extra transient).
-    Returns per chain a list of (poincare, stats, status, lle) per visited value.
+    Returns per chain a list of (poincare, stats, status, lle, final_state) per visited
+    value (final_state: the state after the recorded periods, which seeds the next value).
     """
     integ = Integrator(dict(solver))
     n_t, n_r = int(solver["transient_periods"]), int(solver["recorded_periods"])
@@ -81,7 +82,7 @@ def run_chains(base: GearModel, parameter: str, chains: Sequence[Sequence[float]
                 state[c] = models[c].static_equilibrium()
             if step >= pad[c]:
                 out[c].append((res.poincare[c], res.stats[c], int(res.status[c]),
-                               float(res.lle[c])))
+                               float(res.lle[c]), res.state[c].copy()))
     return out
 
 
@@ -134,15 +135,17 @@ def sweep_chunk(config: Mapping, name: str, chunk: int, chunks: int | None = Non
     stats = np.full((len(directions), n_own, kernel.N_STATS), np.nan)
     status = np.zeros((len(directions), n_own), dtype=np.int8)
     lle = np.full((len(directions), n_own), np.nan)
+    final = np.full((len(directions), n_own, 10), np.nan)
     for d, ((idx, warm), res) in enumerate(zip(plans, results)):
-        for (p, s, st, ly), i in zip(res[warm:], idx[warm:]):
+        for (p, s, st, ly, y), i in zip(res[warm:], idx[warm:]):
             poincare[d, i - i0], stats[d, i - i0], status[d, i - i0] = p, s, st
-            lle[d, i - i0] = ly
+            lle[d, i - i0], final[d, i - i0] = ly, y
     return _sweep_dataset(base, sweep, name, values[i0:i1], np.arange(i0, i1), directions,
-                          poincare, stats, status, lle)
+                          poincare, stats, status, lle, final)
 
 
-def _sweep_dataset(base, sweep, name, values, index, directions, poincare, stats, status, lle):
+def _sweep_dataset(base, sweep, name, values, index, directions, poincare, stats, status, lle,
+                   final_state):
     param = sweep["parameter"]
     long_name, units = SCALAR_PARAMETERS[param]
     ds = xr.Dataset(
@@ -161,6 +164,11 @@ def _sweep_dataset(base, sweep, name, values, index, directions, poincare, stats
     ds["poincare"] = (("direction", "value", "period", "state"), poincare,
                       {"long_name": "Poincare section (phase 0, once per mesh period) of the "
                                     "dimensionless states", "units": "1"})
+    ds["final_state"] = (("direction", "value", "state"), final_state,
+                         {"long_name": "state after the recorded periods (phase 0), which "
+                                       "seeds the next value of the chain and restarts this "
+                                       "one (record extension, docs/analysis.md)",
+                          "units": "1"})
     for k, v in _summaries(stats).items():
         ln, u = _SUMMARY_ATTRS[k]
         ds[k] = (("direction", "value"), v, {"long_name": ln, "units": u})

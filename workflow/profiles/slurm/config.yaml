@@ -11,7 +11,7 @@
 
 executor: slurm
 # SLURM jobs queued or running at once (with the groups below the paper config needs
-# 25 in all, so everything can queue at once).
+# 43 in all, so everything can queue at once).
 jobs: 100
 # Submissions per second: gentle on slurmctld.
 max-jobs-per-timespan: "10/1s"
@@ -50,17 +50,21 @@ default-resources:
 # wait and start-up. Grouping bundles them: 8 chunks (or all 12 cases, or all 9 assemblies)
 # form one SLURM job, run one after another on one CPU (`cores: 1` is the width of a group
 # job; it does not limit how many jobs are queued at once: that is `jobs`). The paper
-# config then submits 25 SLURM jobs: 9 chunk groups of ~1.5-2 min of integration each,
-# 1 trajectory group, 1 assembly group and 14 single jobs (stages, figures, tables).
+# config then submits 43 SLURM jobs: 9 chunk groups of ~1.5-2 min of integration each,
+# 18 groups of 4 chunk analyses (seconds for periodic chunks, up to ~2.5 min for chunks
+# whose records are extended, docs/analysis.md §4.3), 1 trajectory group, 1 assembly group
+# and 14 single jobs (stages, figures, tables).
 # Grouping changes where jobs run, never what they compute: the chunk decomposition is the
 # config's (`sweeps.<name>.chunks`), so results are identical with or without groups.
 cores: 1
 groups:
   sweep_chunk: sweep_chunks
+  analyse_chunk: chunk_analyses
   trajectory: trajectories
   assemble_sweep: assemblies
 group-components:
   sweep_chunks: 8
+  chunk_analyses: 4
   trajectories: 12
   assemblies: 9
 
@@ -70,10 +74,12 @@ group-components:
 # slower or busier nodes (docs/slurm.md, "Sizing").
 set-threads:
   sweep_chunk: 1
+  analyse_chunk: 1
   trajectory: 1
   friction_table: 2
 set-resources:
   sweep_chunk: {runtime: 5, mem_mb: 1000, cpus_per_task: 1}
+  analyse_chunk: {runtime: 30, mem_mb: 2000, cpus_per_task: 1}
   assemble_sweep: {runtime: 2, mem_mb: 1000, cpus_per_task: 1}
   trajectory: {runtime: 2, mem_mb: 1000, cpus_per_task: 1}
   mesh_stiffness: {runtime: 10, mem_mb: 1000, cpus_per_task: 1}
