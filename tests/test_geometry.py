@@ -82,6 +82,8 @@ def test_tooth_geometry(pair):
       "gear.addendum_coefficient=1.3"], "gear.profile_shift_pinion"),             # pointed tip
     (["gear.dedendum_coefficient=0.9"], "gear.dedendum_coefficient"),             # tip/root interference
     (["gear.addendum_coefficient=0.5"], "gear.addendum_coefficient"),             # ε < 1
+    # z = 18, m = 3 mm: root radius 23.25 mm = 0.861 of the pitch radius < bore 0.88
+    (["gear.teeth_pinion=18", "gear.bore_ratio=0.88"], "gear.bore_ratio"),      # bore outside root
 ])
 def test_infeasible_geometry_names_the_key(overrides, key):
     with pytest.raises(ConfigError, match=key.replace(".", r"\.")):

@@ -178,6 +178,13 @@ class GearPair:
                                     f"{r_start * 1e3:.3f} mm, below the root circle "
                                     f"{root * 1e3:.3f} mm (interference); allowed: contact "
                                     f"on the involute above the root circle")
+        for which, pitch, root in (("pinion", self.pitch_radius_pinion, self.root_radius_pinion),
+                                   ("gear", self.pitch_radius_gear, self.root_radius_gear)):
+            if self.bore_ratio * pitch >= root:   # no body left under the teeth
+                raise GeometryError(
+                    f"key 'gear.bore_ratio': value {self.bore_ratio} puts the {which} bore "
+                    f"(radius {self.bore_ratio * pitch * 1e3:.3f} mm) on or outside its root "
+                    f"circle ({root * 1e3:.3f} mm); allowed: below {root / pitch:.4f}")
         if self.contact_ratio < 1.0:
             raise GeometryError(f"key 'gear.addendum_coefficient': contact ratio "
                                 f"{self.contact_ratio:.3f} < 1 with value "

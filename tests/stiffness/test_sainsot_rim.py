@@ -131,11 +131,12 @@ def test_guard_compliance_not_positive():
 
 def test_guard_bore_outside_root_circle():
     # The schema admits bore ratios up to 0.9, which for z ≤ 22 puts the bore above the
-    # root circle (r_f/r = 0.875 for z = 20): no annulus to wind up.
-    cfg = load_config(None, ["gear.teeth_pinion=20", "gear.bore_ratio=0.89",
-                             "stiffness.positions=64", "stiffness.fillet_foundation=sainsot_rim"])
+    # root circle (r_f/r = 0.875 for z = 20): no annulus to wind up.  The geometry check
+    # (GearPair.check, every foundation model) rejects it at load time; the stage's own
+    # guard stays for pairs built without the check.
     with pytest.raises(ConfigError, match=r"gear\.bore_ratio.*0\.89"):
-        compute_mesh_stiffness(cfg)
+        load_config(None, ["gear.teeth_pinion=20", "gear.bore_ratio=0.89",
+                           "stiffness.positions=64", "stiffness.fillet_foundation=sainsot_rim"])
 
 
 def test_unknown_value_rejected():
