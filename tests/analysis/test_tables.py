@@ -81,3 +81,25 @@ def test_sweep_indicators_tables_and_cf(tmp_path):
     assert table[2]["regime"] == "chaos" and table[2]["low"] == "1.8"
     again = write_csv(rows, tmp_path / "tables" / "regimes2.csv")
     assert out.read_bytes() == again.read_bytes()
+
+
+def test_disagreement_rows_list_every_disagreeing_value():
+    from geardyn.analysis import disagreement_rows
+
+    ds = synthetic_sweep()
+    # λ1 per value: contracting on the periodic values, expanding on the logistic chaos,
+    # except two values made to contradict the other indicators: a "periodic" value with
+    # λ1 > tol (P2 at Ω = 1.6) and a chaotic value with λ1 < −tol (Ω = 2.0)
+    omega = ds["parameter_value"].values
+    lle = np.where((omega >= 1.8) & (omega < 2.8), np.log(2.0), -0.1)[None].repeat(2, 0)
+    lle[0, omega == 1.6] = 0.2
+    lle[0, omega == 2.0] = -0.2
+    ds["lle"] = (("direction", "value"), lle, {"units": "1", "long_name": "lle"})
+    full = ds.assign(sweep_indicators(ds).data_vars)
+    rows = disagreement_rows(full)
+    bad = full["indicators_agree"].values == 0
+    assert len(rows) == int(bad.sum()) >= 2
+    got = {(r["direction"], round(r["value"], 2)): r["kind"] for r in rows}
+    assert got[("up", 1.6)] == "periodic, lle or K not regular"
+    assert got[("up", 2.0)] == "contracting lle, no period <= max_period"
+    assert all(r["record_periods"] == "" for r in rows)   # no extension in this dataset

@@ -73,7 +73,8 @@ def test_end_to_end_products_exist(reference_run):
     for fig in FIGURES:
         assert list((reference_run / "figures").glob(f"{fig}_*.png")), fig
         assert list((reference_run / "figures").glob(f"{fig}_*.pdf")), fig
-    for name in ("regimes.csv", "regimes_vs_paper.csv", "table1_mean_backlash.csv"):
+    for name in ("regimes.csv", "regimes_vs_paper.csv", "indicator_disagreements.csv",
+                 "table1_mean_backlash.csv"):
         assert (reference_run / "tables" / name).stat().st_size > 0
     for name in ("mesh_stiffness.nc", "friction_table.nc", "fractal_backlash.nc"):
         assert (reference_run / "intermediate" / name).is_file()

@@ -11,6 +11,8 @@ rule regimes:
                        category="Tables"),
         paper=report(f"{OUT}/tables/regimes_vs_paper.csv",
                      caption="../report/regimes_vs_paper.rst", category="Tables"),
+        disagreements=report(f"{OUT}/tables/indicator_disagreements.csv",
+                             caption="../report/indicator_disagreements.rst", category="Tables"),
     params:
         code=code_digest("analysis"),
     log:
@@ -26,4 +28,5 @@ rule regimes:
 
 
 if SWEEPS:
-    register_target("regimes", [f"{OUT}/tables/regimes.csv", f"{OUT}/tables/regimes_vs_paper.csv"])
+    register_target("regimes", [f"{OUT}/tables/regimes.csv", f"{OUT}/tables/regimes_vs_paper.csv",
+                                f"{OUT}/tables/indicator_disagreements.csv"])

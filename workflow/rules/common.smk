@@ -59,7 +59,10 @@ CASES = config["cases"]
 DYNAMICS_CODE = code_digest("dynamics", "geometry.py", "io.py", "backlash.py",
                             *(["friction/table.py"] if config["friction"]["model"] == "ehl" else []))
 
-ANALYSIS_CODE = code_digest("dynamics", "geometry.py", "io.py", "backlash.py", "analysis",
+# the modules that compute the indicators (not the tables or the paper statements)
+ANALYSIS_CODE = code_digest("dynamics", "geometry.py", "io.py", "backlash.py",
+                            *(f"analysis/{m}.py" for m in ("indicators", "periodicity",
+                                                           "regimes", "zero_one")),
                             *(["friction/table.py"] if config["friction"]["model"] == "ehl" else []))
 
 

@@ -14,13 +14,14 @@ from .regimes import (CHAOTIC, DIVERGED, FLAG_MEANINGS, FLAG_VALUES, QUASI_PERIO
                       UNDETERMINED, Interval, Regime, agreement_fraction, classify,
                       classify_many, intervals_rows, label, regime_intervals)
 from .spectrum import amplitude_spectrum, dominant_peaks
-from .tables import jump_intervals, paper_rows, regimes_rows, write_csv
+from .tables import (DISAGREEMENT_COLUMNS, disagreement_rows, jump_intervals, paper_rows,
+                     regimes_rows, write_csv)
 from .zero_one import band_residual, band_zero_one_test, zero_one_test
 
 __all__ = [
     "COUPLED_STATES", "AnalysisSettings", "Indicators", "analyse_poincare",
     "indicator_dataset", "sweep_indicators", "jump_intervals", "paper_rows", "regimes_rows",
-    "write_csv",
+    "write_csv", "DISAGREEMENT_COLUMNS", "disagreement_rows",
     "LyapunovResult", "exponent_statistics", "largest_lyapunov", "lyapunov_spectrum",
     "PAPER_STATEMENTS", "coexistence_intervals", "comparison_rows", "paper_regimes",
     "paper_statements",

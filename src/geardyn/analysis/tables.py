@@ -1,5 +1,6 @@
 """The regime tables of a run: ``tables/regimes.csv`` (our intervals per sweep and
-direction) and ``tables/regimes_vs_paper.csv`` (the paper's statements beside ours).
+direction), ``tables/regimes_vs_paper.csv`` (the paper's statements beside ours) and
+``tables/indicator_disagreements.csv`` (every value whose indicators disagree).
 
 Both read assembled sweep datasets (attributes ``sweep``, ``parameter``, ``figure``,
 ``panel``; coordinate ``parameter_value`` in SI; variable ``regime`` from
@@ -37,6 +38,58 @@ def regimes_rows(ds) -> list[dict]:
         rows += intervals_rows(ds.attrs["sweep"], param, d, values, codes, unit=unit,
                                scale=scale, figure=ds.attrs.get("figure", ""),
                                panel=ds.attrs.get("panel", ""))
+    return rows
+
+
+DISAGREEMENT_COLUMNS = ("sweep", "direction", "index", "parameter", "value", "unit",
+                        "regime", "period_n", "lle", "k01", "k01_plain", "bands",
+                        "record_periods", "kind")
+
+
+def _disagreement_kind(period_n: int, lle: float, lle_tol: float) -> str:
+    """Class of a disagreement (docs/analysis.md §4.3), for reading the table."""
+    if period_n > 0:
+        return "periodic, lle or K not regular"
+    if not np.isfinite(lle):
+        return "no lle, K ambiguous"
+    if lle > lle_tol:
+        return "chaos by lle, K not chaotic"
+    if lle >= -lle_tol:
+        return "neutral lle, K not regular"
+    return "contracting lle, no period <= max_period"
+
+
+def disagreement_rows(ds, lle_tol: float | None = None) -> list[dict]:
+    """Rows of ``indicator_disagreements.csv``: every non-diverged (direction, value) of
+    one sweep dataset with ``indicators_agree`` = 0, with its indicators (value in the
+    paper's units).  ``lle_tol`` (per mesh period) only sorts the rows into classes;
+    default the tolerance recorded in the dataset's config, else 0.01."""
+    from .regimes import DEFAULT_LLE_TOL, DIVERGED, label
+
+    if lle_tol is None:
+        import json
+
+        cfg = json.loads(ds.attrs.get("config_json", "{}"))
+        lle_tol = float(cfg.get("analysis", {}).get("lle_tol", DEFAULT_LLE_TOL))
+    param = ds.attrs["parameter"]
+    unit, scale = _unit(param)
+    values = ds["parameter_value"].values
+    has_periods = "record_periods" in ds
+    rows = []
+    for d in [str(x) for x in ds["direction"].values]:
+        sel = ds.sel(direction=d)
+        agree = sel["indicators_agree"].values.astype(bool)
+        regime = sel["regime"].values
+        for i in np.flatnonzero(~agree & (regime != DIVERGED)):
+            pn, lle = int(sel["period_n"].values[i]), float(sel["lle"].values[i])
+            rows.append({
+                "sweep": ds.attrs["sweep"], "direction": d, "index": int(ds["value"].values[i]),
+                "parameter": param, "value": float(values[i]) * scale, "unit": unit,
+                "regime": label(int(regime[i])), "period_n": pn, "lle": lle,
+                "k01": float(sel["k01"].values[i]), "k01_plain": float(sel["k01_plain"].values[i]),
+                "bands": int(sel["bands"].values[i]),
+                "record_periods": int(sel["record_periods"].values[i]) if has_periods else "",
+                "kind": _disagreement_kind(pn, lle, lle_tol)})
     return rows
 
 
