@@ -2,13 +2,15 @@
 benchmarks/results/dynamics.json. Run: .venv/bin/python benchmarks/bench_dynamics.py [--quick]
 
 Measures, in one run on this machine:
-  1. ns per RK4 step per trajectory: scalar (batch of 1) and batched (lockstep SoA
-     batches, one thread and all threads), plain and with the tangent (Lyapunov) equations;
+  1. ns per RK4 step per trajectory: scalar (batch of 1) and batched, with the
+     trajectory-major scalar kernel and with the SIMD lane blocks (4, 8 or 16
+     trajectories in lockstep, RK4 vectorised across them; bit-identical), one thread and
+     two, plain and with the tangent (Lyapunov) equations;
   2. scipy solve_ivp (RK45) on the same right-hand side at equal Poincaré accuracy, per
      mesh period, against the kernel;
   3. a 1000-value Ω sweep × (500 transient + 200 recorded) periods × 256 steps on one core
      (16 continuation chains of consecutive sub-ranges with a 10-value warm-up overlap,
-     advanced in lockstep).
+     advanced in lockstep), with the SIMD path (the default for batches) and the scalar one.
 """
 from __future__ import annotations
 
@@ -33,10 +35,10 @@ from harness import best
 OUT = Path(__file__).resolve().parent / "results" / "dynamics.json"
 
 
-def kernel_ns_per_step(model, batch, periods, threads=1, lyapunov=False):
+def kernel_ns_per_step(model, batch, periods, threads=1, lyapunov=False, simd=False):
     solver = {"steps_per_period": 256, "locate_crossings": True, "divergence_bound": 1e5,
               "batch_threads": threads}
-    integ = Integrator(solver)
+    integ = Integrator(solver, simd=simd)
     models = [model.with_scalar("omega", w) for w in np.linspace(2.2, 2.5, batch)]
     prep = integ.prepare(models)
     y0 = np.array([m.static_equilibrium() for m in models])
@@ -80,7 +82,7 @@ def scipy_comparison(model, periods=3):
 
 
 def sweep_benchmark(model, points=1000, chains=16, overlap=10, transient=500, record=200,
-                    lyapunov=False):
+                    lyapunov=False, simd=None):
     values = np.linspace(0.5, 3.5, points)
     edges = np.linspace(0, points, chains + 1).round().astype(int)
     plans = [list(values[max(0, a - overlap):b]) for a, b in zip(edges[:-1], edges[1:])]
@@ -88,9 +90,9 @@ def sweep_benchmark(model, points=1000, chains=16, overlap=10, transient=500, re
               "transient_periods": transient, "recorded_periods": record,
               "batch_threads": 1, "lyapunov": lyapunov}
     run_chains(model, "omega", [p[:2] for p in plans], dict(solver, transient_periods=1,
-                                                             recorded_periods=1))
+                                                             recorded_periods=1), simd=simd)
     t = time.perf_counter()
-    run_chains(model, "omega", plans, solver)
+    run_chains(model, "omega", plans, solver, simd=simd)
     return time.perf_counter() - t, sum(len(p) for p in plans)
 
 
@@ -105,16 +107,19 @@ def main():
                        "cores": os.cpu_count(), "python": sys.version.split()[0],
                        "load_average": os.getloadavg()},
            "date": time.strftime("%Y-%m-%d %H:%M")}
-    print(f"{'case':44s} {'ns/step/traj':>13s}")
-    for label, kw in [("scalar (batch 1)", dict(batch=1)),
-                      ("scalar + tangent (Lyapunov)", dict(batch=1, lyapunov=True)),
-                      ("batched 16, 1 thread", dict(batch=16)),
-                      ("batched 64, 1 thread", dict(batch=64)),
-                      ("batched 64, 2 threads", dict(batch=64, threads=2)),
-                      ("batched 64, 2 threads + tangent", dict(batch=64, threads=2, lyapunov=True))]:
-        ns = kernel_ns_per_step(model, periods=periods, **kw)
+    print(f"{'case':44s} {'scalar kernel':>14s} {'SIMD lanes':>11s}   ns/step/traj")
+    for label, kw in [("batch 1", dict(batch=1)),
+                      ("batch 1 + tangent (Lyapunov)", dict(batch=1, lyapunov=True)),
+                      ("batch 4, 1 thread", dict(batch=4)),
+                      ("batch 16, 1 thread", dict(batch=16)),
+                      ("batch 64, 1 thread", dict(batch=64)),
+                      ("batch 64, 1 thread + tangent", dict(batch=64, lyapunov=True)),
+                      ("batch 64, 2 threads", dict(batch=64, threads=2)),
+                      ("batch 64, 2 threads + tangent", dict(batch=64, threads=2, lyapunov=True))]:
+        ns = {path: kernel_ns_per_step(model, periods=periods, simd=path == "simd", **kw)
+              for path in ("scalar", "simd")}
         res[label] = ns
-        print(f"{label:44s} {ns:13.1f}")
+        print(f"{label:44s} {ns['scalar']:14.1f} {ns['simd']:11.1f}")
     t_k, e_k, rows = scipy_comparison(model)
     res["kernel_s_per_period"] = t_k
     res["kernel_poincare_rel_error"] = e_k
@@ -126,12 +131,15 @@ def main():
         res["solve_ivp"].append({"rtol": rtol, "rel_error": err, "s_per_period": t,
                                  "speedup": t / t_k})
     if not args.quick:
-        for lyap in (False, True):
-            dt, n = sweep_benchmark(model, lyapunov=lyap)
-            key = "sweep_1000x700x256_one_core" + ("_with_lyapunov" if lyap else "")
-            res[key] = {"seconds": dt, "integrated_values": n}
-            print(f"\n1000-value Ω sweep, 700 periods x 256 steps, one core{' + Lyapunov' if lyap else ''}: "
-                  f"{dt:.1f} s ({n} values incl. warm-up overlap)")
+        for simd in (True, False):
+            for lyap in (False, True):
+                dt, n = sweep_benchmark(model, lyapunov=lyap, simd=simd)
+                key = ("sweep_1000x700x256_one_core" + ("_with_lyapunov" if lyap else "")
+                       + ("" if simd else "_scalar_kernel"))
+                res[key] = {"seconds": dt, "integrated_values": n}
+                print(f"\n1000-value Ω sweep, 700 periods x 256 steps, one core"
+                      f"{' + Lyapunov' if lyap else ''}, {'SIMD' if simd else 'scalar'} kernel: "
+                      f"{dt:.1f} s ({n} values incl. warm-up overlap)")
     OUT.parent.mkdir(exist_ok=True)
     history = json.loads(OUT.read_text()) if OUT.exists() else []
     history.append(res)

@@ -11,13 +11,17 @@ Design (MODEL §7):
   the crossing, located on the cubic Hermite interpolant of the switching function
   (coefficients inside the step from the quadratic through the three tabulated nodes).
   This restores fourth order (docs/dynamics.md has the step-halving table).
-* Batches are trajectory-major: each trajectory's tables ``tab[b]`` (steps × 3 nodes ×
-  quantities, ~30 kB at 256 steps) are contiguous and its 16 constants and 10 states live
-  in registers (tuples) for its whole time loop; blocks of trajectories run in parallel
-  threads (``integrate_parallel``).  A lockstep structure-of-arrays variant (all
-  trajectories advanced step by step, unit stride over the batch) was measured 10-15 %
-  slower: LLVM does not vectorise the RK4 across the batch (docs/dynamics.md).  No
-  allocation and no Python inside the time loop.
+* Two batch paths, bit-identical to each other.  The scalar kernel (``integrate_block``,
+  the reference, used for a single trajectory) is trajectory-major: each trajectory's
+  tables ``tab[b]`` (steps × 3 nodes × quantities, ~30 kB at 256 steps) are contiguous
+  and its 16 constants and 10 states live in registers (tuples) for its whole time loop.
+  The SIMD path (``integrate_simd_block``, the default for batches) advances groups of 16,
+  8 or 4 trajectories in lockstep with the RK4 vectorised across the group (lanes last
+  and contiguous in one work array, so LLVM needs no runtime alias checks; see the
+  section "SIMD lane blocks" below); steps that cross a dead-zone boundary are redone per
+  lane by the scalar split-step code.  Blocks of trajectories run in parallel threads
+  (``integrate_parallel``, ``integrate_simd_parallel``).  No allocation and no Python
+  inside the time loop.
 
 The kernel advances ``n_transient + n_record`` mesh periods.  During the recorded ones
 it samples the Poincaré section (φ = 0, start of each period) and accumulates the
@@ -432,6 +436,304 @@ def integrate_parallel(Y, tab, h, par, n_transient, n_record, locate, bound,
         integrate_block(Y, tab, h, par, n_transient, n_record, locate, bound,
                         poincare, stats, status, traj, traj_force, lle, k * block,
                         min(n, (k + 1) * block))
+
+
+# ---------------------------------------------------------------------------------------
+# SIMD lane blocks: W trajectories (W = 4, 8, 16, a compile-time constant of each
+# specialisation) advanced in lockstep, the RK4 vectorised across them.
+#
+# Why the earlier layouts stayed scalar (LLVM loop-vectoriser remarks, numba 0.68 /
+# LLVM 22): numba gives array arguments no ``noalias``, so a lane loop that reads tables
+# and parameters from some arrays and stores states into another needs runtime pointer
+# checks, one per pair of rows (the row strides of 2-D arrays are runtime values).  Over
+# the whole batch (a runtime trip count) that is "too many memory checks needed"; over a
+# fixed block of 8 lanes (a trip count below 16, a "tiny" loop) LLVM allows no runtime
+# checks at all ("runtime pointer checks needed ... -Os/-Oz").  Here every lane loop
+# touches one array only, the work array ``w`` (row r of lane l at ``w[r * W + l]``, W a
+# compile-time constant, so every offset is constant): the dependence analysis then
+# proves the lanes independent without checks, and the loops vectorise (``<4 x double>``,
+# ymm: LLVM prefers 256-bit vectors on this CPU).  The phase tables of a group are copied
+# lane-major once (``tabl[N, 16 · W]``, row 15 = step length) and each step's 16 rows
+# are copied into ``w``.  The lane loops are straight-line code (dead zones are min/max,
+# region tests and slopes are selects): the same IEEE operations in the same order as the
+# scalar kernel (no fastmath, no FMA contraction), so every lane is bit-identical to it.
+# Steps that cross a dead-zone boundary (a per-lane flag from a vector pass) are redone
+# for that lane alone by the scalar split-step code from the saved start state.
+(_R_Y, _R_V, _R_YN, _R_VN, _R_P, _R_Q, _R_H, _R_FLAG, _R_FORCE, _R_S) = (
+    0, 10, 16, 26, 32, 48, 63, 64, 65, 66)
+_N_ROWS = _R_S + N_STATS
+
+
+@nb.njit(inline="always", **_JIT)
+def _w10(w, r, l, W):
+    return (w[r * W + l], w[(r + 1) * W + l], w[(r + 2) * W + l],
+            w[(r + 3) * W + l], w[(r + 4) * W + l], w[(r + 5) * W + l],
+            w[(r + 6) * W + l], w[(r + 7) * W + l], w[(r + 8) * W + l],
+            w[(r + 9) * W + l])
+
+
+@nb.njit(inline="always", **_JIT)
+def _w6(w, r, l, W):
+    return (w[r * W + l], w[(r + 1) * W + l], w[(r + 2) * W + l],
+            w[(r + 3) * W + l], w[(r + 4) * W + l], w[(r + 5) * W + l])
+
+
+@nb.njit(inline="always", **_JIT)
+def _w5(w, r, l, W):
+    return (w[r * W + l], w[(r + 1) * W + l], w[(r + 2) * W + l],
+            w[(r + 3) * W + l], w[(r + 4) * W + l])
+
+
+@nb.njit(inline="always", **_JIT)
+def _wp(w, l, W):
+    r = _R_P
+    return (w[r * W + l], w[(r + 1) * W + l], w[(r + 2) * W + l],
+            w[(r + 3) * W + l], w[(r + 4) * W + l], w[(r + 5) * W + l],
+            w[(r + 6) * W + l], w[(r + 7) * W + l], w[(r + 8) * W + l],
+            w[(r + 9) * W + l], w[(r + 10) * W + l], w[(r + 11) * W + l],
+            w[(r + 12) * W + l], w[(r + 13) * W + l], w[(r + 14) * W + l],
+            w[(r + 15) * W + l])
+
+
+@nb.njit(**_JIT)
+def _lanes_rk4(w, W):
+    """Vector pass: rows YN = RK4 step of rows Y for every lane."""
+    for l in range(W):
+        yn = _rk4(_w10(w, _R_Y, l, W), w[_R_H * W + l], _w5(w, _R_Q, l, W),
+                  _w5(w, _R_Q + 5, l, W), _w5(w, _R_Q + 10, l, W), _wp(w, l, W))
+        for k in range(10):
+            w[(_R_YN + k) * W + l] = yn[k]
+
+
+@nb.njit(**_JIT)
+def _lanes_rk4_tangent(w, W):
+    """Vector pass with the tangent: rows YN, VN from rows Y, V for every lane."""
+    for l in range(W):
+        yn, vn = _rk4_tangent(_w10(w, _R_Y, l, W), _w6(w, _R_V, l, W), w[_R_H * W + l],
+                              _w5(w, _R_Q, l, W), _w5(w, _R_Q + 5, l, W), _w5(w, _R_Q + 10, l, W),
+                              _wp(w, l, W))
+        for k in range(10):
+            w[(_R_YN + k) * W + l] = yn[k]
+        for k in range(6):
+            w[(_R_VN + k) * W + l] = vn[k]
+
+
+@nb.njit(inline="always", **_JIT)
+def _regionf(x, b):
+    return (1.0 if x > b else 0.0) - (1.0 if x < -b else 0.0)
+
+
+@nb.njit(**_JIT)
+def _lanes_gate(w, W):
+    """Row FLAG = 1 where :func:`_regions_changed` (same tests, as selects)."""
+    for l in range(W):
+        y, yn, p = _w10(w, _R_Y, l, W), _w10(w, _R_YN, l, W), _wp(w, l, W)
+        bh_a, bh_b = w[(_R_Q + 3) * W + l], w[(_R_Q + 13) * W + l]
+        c = ((_regionf(y[0] + y[2] - y[4], bh_a) != _regionf(yn[0] + yn[2] - yn[4], bh_b))
+             | (_regionf(y[2], p[P_BSY]) != _regionf(yn[2], p[P_BSY]))
+             | (_regionf(y[4], p[P_BPY]) != _regionf(yn[4], p[P_BPY]))
+             | (_regionf(y[6], p[P_BSX]) != _regionf(yn[6], p[P_BSX]))
+             | (_regionf(y[8], p[P_BPX]) != _regionf(yn[8], p[P_BPX])))
+        w[_R_FLAG * W + l] = 1.0 if c else 0.0
+
+
+@nb.njit(**_JIT)
+def _lanes_accept(w, record, W):
+    """Rows Y, V = YN, VN; with ``record`` also the statistics (as the scalar kernel)."""
+    for l in range(W):
+        if record:
+            y, p = _w10(w, _R_YN, l, W), _wp(w, l, W)
+            hi, bh1 = w[_R_H * W + l], w[(_R_Q + 13) * W + l]
+            delta = y[0] + y[2] - y[4]
+            f = w[(_R_Q + 10) * W + l] * dead_zone(delta, bh1) + p[P_2ZETA] * (y[1] + y[3] - y[5])
+            w[_R_FORCE * W + l] = f
+            s = _R_S * W + l
+            w[s + S_X_MIN * W] = min(w[s + S_X_MIN * W], y[0])
+            w[s + S_X_MAX * W] = max(w[s + S_X_MAX * W], y[0])
+            w[s + S_X_SQ * W] = w[s + S_X_SQ * W] + y[0] * y[0] * hi
+            w[s + S_F_MIN * W] = min(w[s + S_F_MIN * W], f)
+            w[s + S_F_MAX * W] = max(w[s + S_F_MAX * W], f)
+            w[s + S_F_INT * W] = w[s + S_F_INT * W] + f * hi
+            w[s + S_T_TOTAL * W] = w[s + S_T_TOTAL * W] + hi
+            # t_* start at +0 and only grow, so adding 0.0 is exact (= the scalar branches)
+            w[s + S_T_BACK * W] = w[s + S_T_BACK * W] + (hi if delta < -bh1 else 0.0)
+            w[s + S_T_SEP * W] = w[s + S_T_SEP * W] + (
+                hi if (delta >= -bh1) & (delta <= bh1) else 0.0)
+        for k in range(16):
+            w[(_R_Y + k) * W + l] = w[(_R_YN + k) * W + l]
+
+
+@nb.njit(**_JIT)
+def _integrate_lanes(Y, tab, h, par, n_transient, n_record, locate, bound,
+                     poincare, stats, status, traj, traj_force, lle, b0, b1, W):
+    """The whole time loop of trajectories b0 ≤ b < b1 ≤ b0 + W in lockstep (lanes
+    past b1 are padding: copies of b1 − 1 whose results are discarded)."""
+    n_steps = h.shape[1]
+    tangent = lle.shape[0] > 0
+    record_traj = traj.shape[1] > 0
+    nl = b1 - b0
+    w = np.zeros(_N_ROWS * W)
+    tabl = np.empty((n_steps, 16 * W))
+    active = np.zeros(W, dtype=np.bool_)
+    log_growth = np.zeros(W)
+    c = 1.0 / np.sqrt(6.0)
+    for l in range(W):
+        b = b0 + min(l, nl - 1)
+        active[l] = l < nl
+        for i in range(n_steps):
+            for node in range(3):
+                for q in range(N_QUANTITIES):
+                    tabl[i, (node * N_QUANTITIES + q) * W + l] = tab[b, i, node, q]
+            tabl[i, 15 * W + l] = h[b, i]
+        for k in range(10):
+            w[(_R_Y + k) * W + l] = Y[b, k]
+        for k in range(6):
+            w[(_R_V + k) * W + l] = c
+        for k in range(16):
+            w[(_R_P + k) * W + l] = par[b, k]
+        for col, v0 in ((S_X_MIN, np.inf), (S_X_MAX, -np.inf), (S_F_MIN, np.inf),
+                        (S_F_MAX, -np.inf)):
+            w[(_R_S + col) * W + l] = v0
+        if active[l]:
+            status[b] = STATUS_OK
+    for period in range(n_transient + n_record):
+        rec = period - n_transient
+        if rec >= 0:
+            for l in range(nl):
+                if active[l]:
+                    b = b0 + l
+                    y = _w10(w, _R_Y, l, W)
+                    for k in range(10):
+                        poincare[b, rec, k] = y[k]
+                    if record_traj:
+                        j = rec * n_steps
+                        for k in range(10):
+                            traj[b, j, k] = y[k]
+                        traj_force[b, j] = _force(y, _node(tab, 0, 0, b), _params(par, b))
+        for i in range(n_steps):
+            for j in range(16 * W):  # this step's node coefficients and step lengths
+                w[_R_Q * W + j] = tabl[i, j]
+            if tangent:
+                _lanes_rk4_tangent(w, W)
+            else:
+                _lanes_rk4(w, W)
+            if locate:
+                _lanes_gate(w, W)
+                for l in range(nl):
+                    if w[_R_FLAG * W + l] != 0.0 and active[l]:
+                        b = b0 + l
+                        p = _params(par, b)
+                        y, yn = _w10(w, _R_Y, l, W), _w10(w, _R_YN, l, W)
+                        q0, q1 = _node(tab, i, 0, b), _node(tab, i, 2, b)
+                        theta = _first_crossing(y, yn, q0, q1, h[b, i], p)
+                        if theta > 0.0:
+                            yn, vn = _split_step(y, _w6(w, _R_V, l, W), tangent, theta, tab, i,
+                                                 h[b, i], p, b)
+                            for k in range(10):
+                                w[(_R_YN + k) * W + l] = yn[k]
+                            for k in range(6):
+                                w[(_R_VN + k) * W + l] = vn[k]
+            _lanes_accept(w, rec >= 0, W)
+            if record_traj and rec >= 0:
+                j = rec * n_steps + i + 1
+                for l in range(nl):
+                    if active[l]:
+                        for k in range(10):
+                            traj[b0 + l, j, k] = w[(_R_Y + k) * W + l]
+                        traj_force[b0 + l, j] = w[_R_FORCE * W + l]
+        any_active = False
+        for l in range(W):
+            if tangent:  # renormalise once per period (Benettin)
+                v = _w6(w, _R_V, l, W)
+                norm = np.sqrt(v[0] ** 2 + v[1] ** 2 + v[2] ** 2 + v[3] ** 2 + v[4] ** 2
+                               + v[5] ** 2)
+                if rec >= 0:
+                    log_growth[l] += np.log(norm)
+                wn = 1.0 / norm
+                for k in range(6):
+                    w[(_R_V + k) * W + l] = v[k] * wn
+            if not active[l]:
+                continue
+            b = b0 + l
+            y = _w10(w, _R_Y, l, W)
+            for k in range(10):
+                if not np.isfinite(y[k]):
+                    status[b] = STATUS_NONFINITE
+                    break
+                if abs(y[k]) > bound:
+                    status[b] = STATUS_BOUND
+            if status[b] != STATUS_OK:  # freeze, as the scalar kernel
+                for k in range(10):
+                    Y[b, k] = 0.0
+                for r in range(max(rec + 1, 0), n_record):
+                    for k in range(10):
+                        poincare[b, r, k] = np.nan
+                if rec >= 0:
+                    for k in range(10):
+                        poincare[b, rec, k] = np.nan
+                for col in range(N_STATS):
+                    stats[b, col] = np.nan
+                if tangent:
+                    lle[b] = np.nan
+                active[l] = False
+                for k in range(16):  # the lane runs on harmlessly from rest
+                    w[(_R_Y + k) * W + l] = 0.0
+                for k in range(6):
+                    w[(_R_V + k) * W + l] = c
+            any_active |= active[l]
+        if not any_active:
+            return
+    for l in range(nl):
+        if active[l]:
+            b = b0 + l
+            for k in range(10):
+                Y[b, k] = w[(_R_Y + k) * W + l]
+            for col in range(N_STATS):
+                stats[b, col] = w[(_R_S + col) * W + l]
+            if tangent:
+                lle[b] = log_growth[l] / max(n_record, 1)
+
+
+@nb.njit(**_JIT)
+def integrate_simd_block(Y, tab, h, par, n_transient, n_record, locate, bound,
+                         poincare, stats, status, traj, traj_force, lle, b0, b1, lanes=0):
+    """As :func:`integrate_block` (same arguments, bit-identical results), with the
+    trajectories advanced in lockstep groups of 16, 8 or 4 lanes, the RK4 vectorised
+    across each group.  ``lanes`` = 0: groups of 16 while at least 16 remain, then one
+    of 8 (5-15 left; padded below 8), then 4 (2-4 left, padded), a last single
+    trajectory by the scalar kernel; 4, 8 or 16: that width only (padded; tests)."""
+    g = b0
+    while g < b1:
+        r = b1 - g
+        if lanes == 16 or (lanes == 0 and r >= 16):
+            n = min(r, 16)
+            _integrate_lanes(Y, tab, h, par, n_transient, n_record, locate, bound,
+                             poincare, stats, status, traj, traj_force, lle, g, g + n, 16)
+        elif lanes == 8 or (lanes == 0 and r >= 5):
+            n = min(r, 8)
+            _integrate_lanes(Y, tab, h, par, n_transient, n_record, locate, bound,
+                             poincare, stats, status, traj, traj_force, lle, g, g + n, 8)
+        elif lanes == 4 or (lanes == 0 and r >= 2):
+            n = min(r, 4)
+            _integrate_lanes(Y, tab, h, par, n_transient, n_record, locate, bound,
+                             poincare, stats, status, traj, traj_force, lle, g, g + n, 4)
+        else:
+            n = 1
+            _integrate_one(Y, tab, h, par, n_transient, n_record, locate, bound,
+                           poincare, stats, status, traj, traj_force, lle, g)
+        g += n
+
+
+@nb.njit(parallel=True, **_JIT)
+def integrate_simd_parallel(Y, tab, h, par, n_transient, n_record, locate, bound,
+                            poincare, stats, status, traj, traj_force, lle, block, lanes=0):
+    """:func:`integrate_simd_block` over blocks of ``block`` trajectories in parallel threads."""
+    n = Y.shape[0]
+    n_blocks = (n + block - 1) // block
+    for k in nb.prange(n_blocks):
+        integrate_simd_block(Y, tab, h, par, n_transient, n_record, locate, bound,
+                             poincare, stats, status, traj, traj_force, lle, k * block,
+                             min(n, (k + 1) * block), lanes)
 
 
 def allocate_outputs(n_batch: int, n_record: int, n_steps: int, record_trajectory: bool,

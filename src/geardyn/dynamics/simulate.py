@@ -33,9 +33,14 @@ class Integrator:
     ----------
     solver : the ``solver`` config section (steps_per_period, locate_crossings,
         divergence_bound, batch_threads).
+    simd : kernel path.  None (default): the SIMD lane blocks
+        (:func:`kernel.integrate_simd_block`) for batches of more than one trajectory, the
+        scalar kernel for a single one; True / False force one path.  Both give the same
+        bits.
     """
 
-    def __init__(self, solver: dict):
+    def __init__(self, solver: dict, simd: bool | None = None):
+        self.simd = simd
         self.steps = int(solver["steps_per_period"])
         self.locate = bool(solver["locate_crossings"])
         self.bound = float(solver["divergence_bound"])
@@ -66,17 +71,20 @@ class Integrator:
         y = np.ascontiguousarray(np.asarray(initial, dtype=np.float64).reshape(n_batch, 10).copy())
         poincare, stats, status, traj, force, lle = kernel.allocate_outputs(
             n_batch, n_record, h.shape[1], record_trajectory, lyapunov)
+        simd = n_batch > 1 if self.simd is None else self.simd
         if self.threads > 1 and n_batch > 1:
             import numba
 
             numba.set_num_threads(min(self.threads, numba.config.NUMBA_NUM_THREADS))
             block = max(1, -(-n_batch // self.threads))
-            kernel.integrate_parallel(y, tab, h, par, n_transient, n_record, self.locate,
-                                      self.bound, poincare, stats, status, traj, force, lle,
-                                      block)
+            if simd:  # whole 8-lane groups per thread
+                block = -(-block // 8) * 8
+            run = kernel.integrate_simd_parallel if simd else kernel.integrate_parallel
+            run(y, tab, h, par, n_transient, n_record, self.locate, self.bound, poincare,
+                stats, status, traj, force, lle, block)
         else:
-            kernel.integrate_block(y, tab, h, par, n_transient, n_record, self.locate,
-                                   self.bound, poincare, stats, status, traj, force, lle,
-                                   0, n_batch)
+            run = kernel.integrate_simd_block if simd else kernel.integrate_block
+            run(y, tab, h, par, n_transient, n_record, self.locate, self.bound, poincare,
+                stats, status, traj, force, lle, 0, n_batch)
         lle_out = lle if lyapunov else np.full(n_batch, np.nan)
         return BatchResult(y, poincare, stats, status, traj, force, lle_out, grid)

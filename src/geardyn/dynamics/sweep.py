@@ -55,14 +55,15 @@ def chain_indices(i0: int, i1: int, points: int, direction: str, overlap: int) -
 
 
 def run_chains(base: GearModel, parameter: str, chains: Sequence[Sequence[float]],
-               solver: Mapping, record_trajectory: bool = False):
+               solver: Mapping, record_trajectory: bool = False, simd: bool | None = None):
     """Advance several continuation chains in lockstep.
 
     ``chains[c]`` is the sequence of parameter values (SI units) chain c visits.  Chains
     shorter than the longest are left-padded with their first value (extra transient).
     Returns per chain a list of (poincare, stats, status, lle) per visited value.
+    ``simd``: kernel path (:class:`Integrator`; default automatic, same bits).
     """
-    integ = Integrator(dict(solver))
+    integ = Integrator(dict(solver), simd=simd)
     n_t, n_r = int(solver["transient_periods"]), int(solver["recorded_periods"])
     length = max(len(c) for c in chains)
     padded = [[c[0]] * (length - len(c)) + list(c) for c in chains]

@@ -1,0 +1,84 @@
+"""The SIMD lane-block path of the kernel (trajectories in lockstep, RK4 vectorised across
+them) gives the scalar kernel's bits: every output, with contact loss and dead-zone
+crossings (split steps), the tangent equations, trajectory records and divergence."""
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from geardyn.dynamics import kernel
+from geardyn.dynamics.simulate import Integrator
+
+SOLVER = {"steps_per_period": 256, "locate_crossings": True, "divergence_bound": 1.0e5,
+          "batch_threads": 1}
+N_T, N_R = 20, 5
+
+
+def _outputs(fn, y0, prepared, lyapunov, record, *extra):
+    _, tab, h, par = prepared
+    y = y0.copy()
+    out = kernel.allocate_outputs(len(y0), N_R, h.shape[1], record, lyapunov)
+    fn(y, tab, h, par, N_T, N_R, True, SOLVER["divergence_bound"], *out, *extra)
+    return (y,) + out
+
+
+def _assert_same(a, b):
+    for x, y in zip(a, b):
+        np.testing.assert_array_equal(x, y)   # NaN == NaN; bit for bit otherwise
+
+
+@pytest.fixture(scope="module")
+def batch(model):
+    """11 Ω values, most with contact loss (every step crossing a dead-zone boundary
+    is split), one with a static equilibrium start."""
+    ms = [model.with_scalar("omega", w) for w in np.linspace(0.9, 2.9, 11)]
+    y0 = np.array([m.static_equilibrium() for m in ms])
+    return ms, y0, Integrator(SOLVER).prepare(ms)
+
+
+@pytest.mark.parametrize("lyapunov, record", [(False, False), (True, True)])
+def test_simd_lanes_equal_scalar_kernel(batch, lyapunov, record):
+    ms, y0, prep = batch
+    n = len(ms)
+    ref = _outputs(kernel.integrate_block, y0, prep, lyapunov, record, 0, n)
+    stats = ref[2]
+    sep = stats[:, kernel.S_T_SEP] / stats[:, kernel.S_T_TOTAL]
+    assert np.sum(sep > 0.1) >= 5            # contact loss (crossings) on several lanes
+    assert len(set(np.round(sep, 6))) >= 5  # and different dynamics per lane
+    for lanes in (0, 4, 8, 16):  # auto (a group of 8, then 4 lanes for the last 3), each width padded
+        _assert_same(ref, _outputs(kernel.integrate_simd_block, y0, prep, lyapunov, record,
+                                   0, n, lanes))
+    # a block boundary inside the batch, as in the threaded path
+    _assert_same(ref, _outputs(kernel.integrate_simd_parallel, y0, prep, lyapunov, record, 8))
+
+
+def test_simd_integrator_equals_scalar_one_by_one(batch):
+    ms, y0, prep = batch
+    integ = Integrator(SOLVER)  # batches > 1 take the SIMD path by default
+    both = integ.run(ms, y0, N_T, N_R, prepared=prep, lyapunov=True)
+    two = Integrator(dict(SOLVER, batch_threads=2), simd=True).run(ms, y0, N_T, N_R, prepared=prep,
+                                                                   lyapunov=True)
+    forced_scalar = Integrator(SOLVER, simd=False).run(ms, y0, N_T, N_R, prepared=prep,
+                                                       lyapunov=True)
+    for res in (two, forced_scalar):
+        for name in ("state", "poincare", "stats", "status", "lle"):
+            np.testing.assert_array_equal(getattr(res, name), getattr(both, name))
+    for b in (0, 4, 10):
+        one = integ.run([ms[b]], y0[b:b + 1], N_T, N_R, lyapunov=True)
+        np.testing.assert_array_equal(one.poincare[0], both.poincare[b])
+        np.testing.assert_array_equal(one.lle[0], both.lle[b])
+
+
+def test_simd_divergence_equals_scalar(model):
+    """A diverging lane is frozen as in the scalar kernel; its neighbours are untouched."""
+    bad = replace(model, mesh_damping=-0.5)
+    ms = [model.with_scalar("omega", 1.0), bad, model.with_scalar("omega", 2.3),
+          replace(bad, omega=1.7), model.with_scalar("omega", 1.8)]
+    y0 = np.array([m.static_equilibrium() for m in ms])
+    prep = Integrator(SOLVER).prepare(ms)
+    ref = _outputs(kernel.integrate_block, y0, prep, True, True, 0, len(ms))
+    assert ref[3][1] != kernel.STATUS_OK and ref[3][3] != kernel.STATUS_OK
+    assert np.all(ref[3][[0, 2, 4]] == kernel.STATUS_OK)
+    for lanes in (0, 4, 8):
+        _assert_same(ref, _outputs(kernel.integrate_simd_block, y0, prep, True, True,
+                                   0, len(ms), lanes))
