@@ -315,6 +315,34 @@ def _force(y, q, p):
     return q[0] * dead_zone(y[0] + y[2] - y[4], q[3]) + p[P_2ZETA] * (y[1] + y[3] - y[5])
 
 
+@nb.njit(inline="always", **_JIT)
+def _divergence(y, bound):
+    """Status of a state: non-finite (any entry), beyond ``bound`` (any |entry|), or ok."""
+    status = STATUS_OK
+    for k in range(10):
+        if not np.isfinite(y[k]):
+            return STATUS_NONFINITE
+        if abs(y[k]) > bound:
+            status = STATUS_BOUND
+    return status
+
+
+@nb.njit(inline="always", **_JIT)
+def _freeze(b, rec, n_record, tangent, Y, poincare, stats, lle):
+    """Outputs of a diverged trajectory b at record period ``rec`` (< 0: in the transient):
+    state 0 (the caller restarts the chain), this and later Poincaré points, the
+    statistics and λ1 NaN."""
+    for k in range(10):
+        Y[b, k] = 0.0
+    for r in range(max(rec, 0), n_record):
+        for k in range(10):
+            poincare[b, r, k] = np.nan
+    for col in range(N_STATS):
+        stats[b, col] = np.nan
+    if tangent:
+        lle[b] = np.nan
+
+
 @nb.njit(**_JIT)
 def _integrate_one(Y, tab, h, par, n_transient, n_record, locate, bound,
                    poincare, stats, status, traj, traj_force, lle, b):
@@ -378,25 +406,9 @@ def _integrate_one(Y, tab, h, par, n_transient, n_record, locate, bound,
             w = 1.0 / norm
             v = (v[0] * w, v[1] * w, v[2] * w, v[3] * w, v[4] * w, v[5] * w)
         # divergence check once per period: non-finite or beyond the bound
-        for k in range(10):
-            if not np.isfinite(y[k]):
-                status[b] = STATUS_NONFINITE
-                break
-            if abs(y[k]) > bound:
-                status[b] = STATUS_BOUND
+        status[b] = _divergence(y, bound)
         if status[b] != STATUS_OK:  # freeze: records stay NaN, the caller restarts
-            for k in range(10):
-                Y[b, k] = 0.0
-            for r in range(max(rec + 1, 0), n_record):
-                for k in range(10):
-                    poincare[b, r, k] = np.nan
-            if rec >= 0:
-                for k in range(10):
-                    poincare[b, rec, k] = np.nan
-            for col in range(N_STATS):
-                stats[b, col] = np.nan
-            if tangent:
-                lle[b] = np.nan
+            _freeze(b, rec, n_record, tangent, Y, poincare, stats, lle)
             return
     for k in range(10):
         Y[b, k] = y[k]
@@ -655,26 +667,9 @@ def _integrate_lanes(Y, tab, h, par, n_transient, n_record, locate, bound,
             if not active[l]:
                 continue
             b = b0 + l
-            y = _w10(w, _R_Y, l, W)
-            for k in range(10):
-                if not np.isfinite(y[k]):
-                    status[b] = STATUS_NONFINITE
-                    break
-                if abs(y[k]) > bound:
-                    status[b] = STATUS_BOUND
+            status[b] = _divergence(_w10(w, _R_Y, l, W), bound)
             if status[b] != STATUS_OK:  # freeze, as the scalar kernel
-                for k in range(10):
-                    Y[b, k] = 0.0
-                for r in range(max(rec + 1, 0), n_record):
-                    for k in range(10):
-                        poincare[b, r, k] = np.nan
-                if rec >= 0:
-                    for k in range(10):
-                        poincare[b, rec, k] = np.nan
-                for col in range(N_STATS):
-                    stats[b, col] = np.nan
-                if tangent:
-                    lle[b] = np.nan
+                _freeze(b, rec, n_record, tangent, Y, poincare, stats, lle)
                 active[l] = False
                 for k in range(16):  # the lane runs on harmlessly from rest
                     w[(_R_Y + k) * W + l] = 0.0
