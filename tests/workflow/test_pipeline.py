@@ -131,3 +131,23 @@ def test_editing_the_kernel_reruns_the_integrations(reference_run, workflow_repo
                     "assemble_sweep": len(study.sweeps), "regimes": 1,
                     **{f: 1 for f in ("fig09", "fig10", "fig11", "fig12", "fig13", "fig14")},
                     "all": 1}
+
+
+def test_cli_sweep_equals_the_workflow_dataset(reference_run, workflow_repo, tmp_path):
+    """`geardyn sweep` (no Snakemake) gives the workflow's bifurcation dataset: the same
+    chunks, indicators and record extension, bit for bit in every variable."""
+    import numpy as np
+
+    from geardyn.io import read_dataset
+
+    out = tmp_path / "fig09a.nc"
+    proc = subprocess.run([str(BIN / "geardyn"), "sweep", "--config", "config/test.yaml",
+                           "--sweep", "fig09a", "--out", str(out)], cwd=workflow_repo,
+                          capture_output=True, text=True, timeout=600)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    cli, wf = read_dataset(out), read_dataset(reference_run / "datasets/bifurcation_fig09a.nc")
+    assert set(cli.data_vars) == set(wf.data_vars)
+    assert "record_periods" in cli and int(cli["record_periods"].max()) > cli.sizes["period"]
+    for name in cli.data_vars:
+        a, b = cli[name].values, wf[name].values
+        assert np.array_equal(a, b, equal_nan=a.dtype.kind == "f"), name
