@@ -147,18 +147,6 @@ def test_unknown_value_rejected():
                          youngs_modulus=2.06e11, poisson_ratio=0.3, fillet_foundation="rim")
 
 
-def _set(zs, zp, m, xs=0.0, xp=0.0, foundation="sainsot"):
-    # as tests/stiffness/test_stage.py: face width 10 m, F_t/b = 200 N/mm, 64 positions
-    b = 10 * m
-    power = 200.0 * b * 1e3 * 0.5 * m * zs * 5000 * 2 * math.pi / 60
-    return load_config(None, [f"gear.teeth_pinion={zs}", f"gear.teeth_gear={zp}",
-                              f"gear.module={m}", f"gear.profile_shift_pinion={xs}",
-                              f"gear.profile_shift_gear={xp}", f"gear.face_width={b}",
-                              f"operating.power={power}", "stiffness.contact_model=palmov",
-                              f"stiffness.fillet_foundation={foundation}",
-                              "stiffness.friction_coefficients=[]", "stiffness.positions=64"])
-
-
 # docs/stiffness.md §7 table: (set, ratio palmov sainsot, ratio palmov sainsot_rim), measured
 ISO_SETS = [((17, 40, 0.001, 0.1, -0.1), 0.894, 1.088), ((20, 60, 0.002), 0.837, 1.016),
             ((30, 45, 0.003), 0.833, 1.014), ((25, 100, 0.005), 0.781, 0.944),
@@ -167,12 +155,12 @@ ISO_SETS = [((17, 40, 0.001, 0.1, -0.1), 0.894, 1.088), ((20, 60, 0.002), 0.837,
 
 
 @pytest.mark.parametrize("gear_set, sainsot, rim", ISO_SETS)
-def test_mean_stiffness_against_iso_sainsot_rim(gear_set, sainsot, rim):
+def test_mean_stiffness_against_iso_sainsot_rim(gear_set, sainsot, rim, iso_set_config):
     # K_m / (c_γα B) with Palmov contact: Sainsot 0.73-0.89 (3 of 7 sets within ±20 % of
     # ISO 6336-1), Sainsot minus the body wind-up 0.89-1.09 (all 7 within ±20 %; the
     # issue asks for ≥ 4).  The default's own ISO test is test_stage.py.
-    a = summary(compute_mesh_stiffness(_set(*gear_set)))["k_mean_to_iso"]
-    b = summary(compute_mesh_stiffness(_set(*gear_set, foundation="sainsot_rim")))["k_mean_to_iso"]
+    a = summary(compute_mesh_stiffness(iso_set_config(*gear_set)))["k_mean_to_iso"]
+    b = summary(compute_mesh_stiffness(iso_set_config(*gear_set, fillet_foundation="sainsot_rim")))["k_mean_to_iso"]
     assert a == pytest.approx(sainsot, abs=0.002)
     assert b == pytest.approx(rim, abs=0.002)
     assert 0.8 <= b <= 1.2

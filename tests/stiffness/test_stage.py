@@ -67,32 +67,21 @@ def test_friction_stiffens_approach_softens_recess(default):
         assert np.all((r[recess] < -lo) & (r[recess] > -hi))
 
 
-def _set(zs, zp, m, xs=0.0, xp=0.0, contact="palmov"):
-    # face width 10 m, load F_t/b = 200 N/mm (above the ISO low-load correction)
-    b = 10 * m
-    power = 200.0 * b * 1e3 * 0.5 * m * zs * 5000 * 2 * math.pi / 60
-    return load_config(None, [f"gear.teeth_pinion={zs}", f"gear.teeth_gear={zp}",
-                              f"gear.module={m}", f"gear.profile_shift_pinion={xs}",
-                              f"gear.profile_shift_gear={xp}", f"gear.face_width={b}",
-                              f"operating.power={power}", f"stiffness.contact_model={contact}",
-                              "stiffness.friction_coefficients=[]", "stiffness.positions=64"])
-
-
 SETS = [(17, 40, 0.001, 0.1, -0.1), (20, 60, 0.002), (30, 45, 0.003), (25, 100, 0.005),
         (40, 80, 0.008), (100, 100, 0.002)]
 
 
 @pytest.mark.parametrize("gear_set", SETS)
-def test_mean_stiffness_against_iso(gear_set):
+def test_mean_stiffness_against_iso(gear_set, iso_set_config):
     # K_m / (c_γα B), measured (docs/stiffness.md): hertz_linear 0.81-0.99 (within ±20 %
     # of ISO 6336-1 for every set), palmov 0.73-0.89 (the load-dependent contact is softer
     # than the linear Hertz reference), weber 0.75-0.89.
-    lin = summary(compute_mesh_stiffness(_set(*gear_set, contact="hertz_linear")))
+    lin = summary(compute_mesh_stiffness(iso_set_config(*gear_set, contact_model="hertz_linear")))
     assert 0.8 <= lin["k_mean_to_iso"] <= 1.2
-    pal = summary(compute_mesh_stiffness(_set(*gear_set)))
+    pal = summary(compute_mesh_stiffness(iso_set_config(*gear_set)))
     assert 0.7 <= pal["k_mean_to_iso"] < lin["k_mean_to_iso"]
     # the two load-dependent laws (Palmov, Weber) are independent formulas: K_m within 3 %
-    web = summary(compute_mesh_stiffness(_set(*gear_set, contact="weber")))
+    web = summary(compute_mesh_stiffness(iso_set_config(*gear_set, contact_model="weber")))
     assert web["k_mean_N_per_m"] == pytest.approx(pal["k_mean_N_per_m"], rel=0.03)
 
 
