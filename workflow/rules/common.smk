@@ -56,14 +56,14 @@ def bench_path(name):
 SWEEPS = config["sweeps"]
 CASES = config["cases"]
 # the EHL interpolation is part of the integration only with friction.model ehl
-DYNAMICS_CODE = code_digest("dynamics", "geometry.py", "io.py", "backlash.py",
-                            *(["friction/table.py"] if config["friction"]["model"] == "ehl" else []))
-
-# the modules that compute the indicators (not the tables or the paper statements)
-ANALYSIS_CODE = code_digest("dynamics", "geometry.py", "io.py", "backlash.py",
+DYNAMICS_MODULES = ("dynamics", "geometry.py", "io.py", "backlash.py",
+                    *(["friction/table.py"] if config["friction"]["model"] == "ehl" else []))
+DYNAMICS_CODE = code_digest(*DYNAMICS_MODULES)
+# an analysis continues integrations, plus the modules that compute the indicators (not
+# the tables or the paper statements)
+ANALYSIS_CODE = code_digest(*DYNAMICS_MODULES,
                             *(f"analysis/{m}.py" for m in ("indicators", "periodicity",
-                                                           "regimes", "zero_one")),
-                            *(["friction/table.py"] if config["friction"]["model"] == "ehl" else []))
+                                                           "regimes", "zero_one")))
 
 
 def model_params():

@@ -67,7 +67,7 @@ rule assemble_sweep:
         f"{OUT}/datasets/bifurcation_{{sweep}}.nc",
     params:
         sweep=lambda w: SWEEPS[w.sweep],
-        code=code_digest("dynamics/sweep.py", "io.py"),
+        code=code_digest("dynamics/sweep.py", "dynamics/analyse.py", "io.py"),
     log:
         f"{OUT}/logs/assemble_{{sweep}}.log",
     threads: 1

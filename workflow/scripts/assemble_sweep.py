@@ -1,6 +1,7 @@
 """Join the chunks of one sweep and their indicators (rule assemble_sweep)."""
 import json
 
+from geardyn.dynamics.analyse import with_indicators
 from geardyn.dynamics.sweep import assemble
 from geardyn.io import read_dataset, write_dataset
 from geardyn.logs import log_to
@@ -8,8 +9,7 @@ from geardyn.logs import log_to
 with log_to(snakemake.log[0]) as log:
     parts = [read_dataset(p) for p in snakemake.input.chunks]
     analysed = [read_dataset(p) for p in snakemake.input.indicators]
-    # the indicators' λ1 (over record_periods) supersedes the chunks' (stored record)
-    ds = assemble(parts).drop_vars("lle").assign(assemble(analysed).data_vars)
+    ds = with_indicators(assemble(parts), assemble(analysed))
     log.info("assembled %d chunks, %d values; indicators agree on %.1f %%", len(parts),
              ds.sizes["value"], 100 * float(ds["indicators_agree"].mean()))
     write_dataset(ds, snakemake.output[0],

@@ -21,7 +21,7 @@ from pathlib import Path
 import numpy as np
 
 from .indicators import AnalysisSettings, sweep_indicators
-from .regimes import classify_many
+from .regimes import classify_many, disagreement_kind
 
 CATEGORIES = (
     ("chaos_lowK_banded", "λ1 > tol, n = 0, K ≤ k01_high, banded"),
@@ -52,14 +52,15 @@ def agreement_summary(ds, *, observable: str = "x_sp",
     agree = ind["indicators_agree"].values.astype(bool)
     banded = ind["bands"].values > 0
     bad = ok & ~agree
-    tol = settings.lle_tol
-    chaos_low = bad & (pn == 0) & (lle > tol) & (k <= settings.k01_high)
+    kind = np.array([disagreement_kind(int(n), float(lam), settings.lle_tol)
+                     for n, lam in zip(pn.ravel(), lle.ravel())]).reshape(pn.shape)
+    chaos_low = bad & (kind == "chaotic_lle") & (k <= settings.k01_high)
     masks = {
         "chaos_lowK_banded": chaos_low & banded,
         "chaos_lowK_unbanded": chaos_low & ~banded,
-        "qp_highK": bad & (pn == 0) & (np.abs(lle) <= tol),
-        "undetermined": bad & (pn == 0) & (lle < -tol),
-        "periodic": bad & (pn > 0),
+        "qp_highK": bad & (kind == "neutral_lle"),
+        "undetermined": bad & (kind == "contracting_lle"),
+        "periodic": bad & (kind == "periodic"),
     }
     masks["other"] = bad & ~np.logical_or.reduce(list(masks.values()))
     out = {"sweep": str(ds.attrs.get("sweep", "")), "observable": observable,

@@ -128,6 +128,31 @@ def classify(period_n: int, lle: float, k01: float, diverged: bool = False, *,
     return Regime(UNDETERMINED, False)
 
 
+DISAGREEMENT_KINDS = {
+    "periodic": "periodic, lle or K not regular",
+    "no_lle": "no lle, K ambiguous",
+    "chaotic_lle": "chaos by lle, K not chaotic",
+    "neutral_lle": "neutral lle, K not regular",
+    "contracting_lle": "contracting lle, no period <= max_period",
+}
+"""Classes of a disagreement (keys) and their descriptions (the branch of the rule)."""
+
+
+def disagreement_kind(period_n: int, lle: float, lle_tol: float = DEFAULT_LLE_TOL) -> str:
+    """Class (a key of :data:`DISAGREEMENT_KINDS`) of a value whose indicators disagree:
+    the branch of :func:`classify` it falls in, by the period test and λ1 alone (the 0–1
+    test is then the indicator that does not fit, or λ1 in the periodic case)."""
+    if period_n > 0:
+        return "periodic"
+    if not np.isfinite(lle):
+        return "no_lle"
+    if lle > lle_tol:
+        return "chaotic_lle"
+    if lle >= -lle_tol:
+        return "neutral_lle"
+    return "contracting_lle"
+
+
 def classify_many(period_n, lle, k01, diverged, **kwargs) -> tuple[np.ndarray, np.ndarray]:
     """:func:`classify` over arrays of equal length → (codes int16, agree bool)."""
     p, l_, k, d = np.broadcast_arrays(np.asarray(period_n), np.asarray(lle, dtype=float),

@@ -46,25 +46,12 @@ DISAGREEMENT_COLUMNS = ("sweep", "direction", "index", "parameter", "value", "un
                         "record_periods", "kind")
 
 
-def _disagreement_kind(period_n: int, lle: float, lle_tol: float) -> str:
-    """Class of a disagreement (docs/analysis.md §4.3), for reading the table."""
-    if period_n > 0:
-        return "periodic, lle or K not regular"
-    if not np.isfinite(lle):
-        return "no lle, K ambiguous"
-    if lle > lle_tol:
-        return "chaos by lle, K not chaotic"
-    if lle >= -lle_tol:
-        return "neutral lle, K not regular"
-    return "contracting lle, no period <= max_period"
-
-
 def disagreement_rows(ds, lle_tol: float | None = None) -> list[dict]:
     """Rows of ``indicator_disagreements.csv``: every non-diverged (direction, value) of
     one sweep dataset with ``indicators_agree`` = 0, with its indicators (value in the
     paper's units).  ``lle_tol`` (per mesh period) only sorts the rows into classes;
     default the tolerance recorded in the dataset's config, else 0.01."""
-    from .regimes import DEFAULT_LLE_TOL, DIVERGED, label
+    from .regimes import DEFAULT_LLE_TOL, DISAGREEMENT_KINDS, DIVERGED, disagreement_kind, label
 
     if lle_tol is None:
         import json
@@ -89,7 +76,7 @@ def disagreement_rows(ds, lle_tol: float | None = None) -> list[dict]:
                 "k01": float(sel["k01"].values[i]), "k01_plain": float(sel["k01_plain"].values[i]),
                 "bands": int(sel["bands"].values[i]),
                 "record_periods": int(sel["record_periods"].values[i]) if has_periods else "",
-                "kind": _disagreement_kind(pn, lle, lle_tol)})
+                "kind": DISAGREEMENT_KINDS[disagreement_kind(pn, lle, lle_tol)]})
     return rows
 
 

@@ -100,6 +100,12 @@ def analyse_chunk(chunk: xr.Dataset, config: Mapping, mesh_stiffness=None,
     return out.assign_coords(direction=chunk["direction"], value=chunk["value"])
 
 
+def with_indicators(sweep: xr.Dataset, indicators: xr.Dataset) -> xr.Dataset:
+    """A sweep (or chunk) dataset joined with its indicators on (direction, value); the
+    indicators' λ1 (over ``record_periods``) supersedes the integration's (stored record)."""
+    return sweep.drop_vars("lle").assign(indicators.data_vars)
+
+
 def analyse_point(model: GearModel, res, solver: Mapping, settings: AnalysisSettings):
     """Indicators of a single integrated point (``geardyn point``): (Indicators, periods)."""
     inds, used = analyse_values([model], res.state, res.poincare, res.lle, res.status,

@@ -51,7 +51,7 @@ def solver_settings(config) -> dict:
 
 
 def run_sweep(args) -> int:
-    from .analyse import analyse_chunk
+    from .analyse import analyse_chunk, with_indicators
     from .sweep import assemble, sweep_chunk
 
     config = load_config(args.config, args.set)
@@ -64,7 +64,7 @@ def run_sweep(args) -> int:
     up = _upstream(args.mesh_stiffness), _upstream(args.friction_table)
     parts = [sweep_chunk(config, args.sweep, k, n, *up) for k in ks]
     # as the workflow's analyse_chunk + assemble_sweep: indicators per chunk, then join
-    parts = [p.drop_vars("lle").assign(analyse_chunk(p, config, *up).data_vars) for p in parts]
+    parts = [with_indicators(p, analyse_chunk(p, config, *up)) for p in parts]
     ds = parts[0] if len(parts) == 1 else assemble(parts)
     write_dataset(ds, args.out, title=f"Bifurcation sweep {args.sweep}",
                   config={**subtree(config, *MODEL_SECTIONS, "analysis"), "sweep": sweep},
