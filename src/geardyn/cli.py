@@ -1,58 +1,73 @@
-"""The ``geardyn`` command: run any single stage or case without Snakemake.
+"""The geardyn command: run any single stage or case without Snakemake.
 
-Subcommands are contributed by the domain packages: each module listed in
-``_COMMAND_MODULES`` has ``register(subparsers)``, which adds its parser(s) and sets
-``func(args) -> int`` as the default.  A stage that is not built is not listed.
+Each stage package has a ``cli.py`` whose ``register(subparsers)`` adds its commands
+(built from the stage's declaration in its ``stage.py``); this module mounts them and
+adds ``geardyn config``.  Errors are one line on stderr and exit status 2.
 """
 
 from __future__ import annotations
 
 import argparse
-import importlib
-import json
 import sys
 
 from . import __version__
 from .errors import GeardynError
+from .stage import add_command, add_config_arguments, cli_config, print_json
 
-_COMMAND_MODULES = [
-    "geardyn.dynamics.cli",
-    "geardyn.config_cli",
-    "geardyn.friction.cli",
-    "geardyn.stiffness.cli",
-    "geardyn.backlash_cli",
-    "geardyn.archive",
-]
+# The stage packages whose cli.py contributes commands, in the order of the help text.
+COMMAND_PACKAGES = ("dynamics", "analysis", "stiffness", "friction", "backlash", "archive")
+
+
+class _Parser(argparse.ArgumentParser):
+    """Usage errors as one line (the usage itself is under ``--help``), exit status 2."""
+
+    def error(self, message):
+        self.exit(2, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="geardyn", description=__doc__.splitlines()[0])
+    import importlib
+
+    parser = _Parser(
+        prog="geardyn", description="Run any single stage or case of the geardyn study "
+        "without Snakemake (geardyn COMMAND --help for each).")
     parser.add_argument("--version", action="version", version=f"geardyn {__version__}")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
-    for name in _COMMAND_MODULES:
-        importlib.import_module(name).register(sub)
+    p = add_command(sub, "config", "validate a config and print it with defaults filled")
+    add_config_arguments(p)
+    p.add_argument("--keys", action="store_true",
+                   help="print every config key (type, unit, default, description) as Markdown")
+    p.set_defaults(func=_run_config)
+    for name in COMMAND_PACKAGES:
+        importlib.import_module(f"geardyn.{name}.cli").register(sub)
     return parser
 
 
-def add_config_arguments(p: argparse.ArgumentParser) -> None:
-    """The ``--config C [--set key=value ...]`` pair every stage command takes."""
-    p.add_argument("--config", help="YAML config file (default: schema defaults only)")
-    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
-                   help="override a config key by dotted path, e.g. dynamics.omega=2.0")
+def _run_config(args) -> int:
+    if args.keys:
+        from .config import keys_markdown
 
-
-def print_json(payload: dict) -> None:
-    print(json.dumps(payload, indent=2, sort_keys=True, default=float))
+        print(keys_markdown(), end="")
+        return 0
+    print_json(cli_config(args))
+    return 0
 
 
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     try:
-        return int(args.func(args) or 0)
+        status = int(args.func(args) or 0)
+        sys.stdout.flush()   # a closed pipe surfaces here, not at interpreter exit
+        return status
     except GeardynError as exc:
         print(f"geardyn {args.command}: error: {exc}", file=sys.stderr)
         return 2
+    except BrokenPipeError:   # e.g. ``geardyn describe-dataset F | head``
+        from .stage import stdout_closed_ok
+
+        stdout_closed_ok()
+        return 0
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -1,4 +1,4 @@
-"""Hertz, Coulomb, Xu, Benedict–Kelley, rheology: closed forms and hand-computed values."""
+"""Hertz, Xu, Benedict–Kelley, rheology: closed forms and hand-computed values."""
 
 import math
 
@@ -7,7 +7,6 @@ import pytest
 
 from geardyn.errors import ConfigError
 from geardyn.friction import hertz
-from geardyn.friction.coulomb import coulomb_signed
 from geardyn.friction.empirical import benedict_kelley_friction, xu_friction
 from geardyn.friction.ehl import elastic_kernel
 from geardyn.friction.rheology import Lubricant, eyring_shear_stress
@@ -50,12 +49,6 @@ def test_elastic_kernel_gives_flat_film_under_hertz_pressure():
     h = 0.5 * x ** 2 - elastic_kernel(x) @ p / math.pi
     inside = np.abs(x) < 0.95
     assert np.ptp(h[inside]) < 2e-3            # vs the X²/2 = 0.45 variation it cancels
-
-
-def test_coulomb_sign_follows_direction():
-    assert np.allclose(coulomb_signed(0.05, [-1.0, 0.0, 1.0]), [-0.05, 0.0, 0.05])
-    with pytest.raises(ConfigError, match="friction.coefficient"):
-        coulomb_signed(-0.1, [1.0])
 
 
 def test_xu_hand_computed_point():

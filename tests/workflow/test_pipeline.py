@@ -103,6 +103,19 @@ def test_editing_the_analysis_reruns_the_analyses_not_the_integrations(reference
                     "regimes": 1, **{f: 1 for f in ("fig09", "fig11", "fig13")}, "all": 1}
 
 
+def test_relabelling_a_panel_reruns_no_integration(reference_run, workflow_repo):
+    """Figure labels are not params of the integration rules: moving a sweep and a case
+    to another panel letter reruns the assembly (which carries the labels), the tables
+    and the two figures, never a chunk, an analysis or a trajectory."""
+    def edit(cfg):
+        cfg["sweeps"]["fig09b"]["panel"] = "z"
+        cfg["cases"][next(iter(cfg["cases"]))]["panel"] = "z"
+    cfg = yaml.safe_load((workflow_repo / "config/test.yaml").read_text())
+    figure = cfg["cases"][next(iter(cfg["cases"]))]["figure"]
+    jobs = _dry(workflow_repo, _edited(workflow_repo, edit))
+    assert jobs == {"assemble_sweep": 1, "regimes": 1, "fig09": 1, figure: 1, "all": 1}
+
+
 def test_editing_the_lubricant_reruns_the_friction_table_and_fig06(reference_run, workflow_repo):
     def edit(cfg):
         cfg.setdefault("lubricant", {})["viscosity"] = 0.03

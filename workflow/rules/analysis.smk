@@ -5,16 +5,17 @@ rule regimes:
     message:
         "Regime intervals of every sweep and the comparison with the paper's statements"
     input:
-        [f"{OUT}/datasets/bifurcation_{s}.nc" for s in SWEEPS],
+        bifurcation=[stage_output("assemble_sweep", "bifurcation").format(sweep=s) for s in SWEEPS],
     output:
-        regimes=report(f"{OUT}/tables/regimes.csv", caption="../report/regimes.rst",
+        regimes=report(stage_output("regimes", "regimes"), caption="../report/regimes.rst",
                        category="Tables"),
-        paper=report(f"{OUT}/tables/regimes_vs_paper.csv",
+        paper=report(stage_output("regimes", "paper"),
                      caption="../report/regimes_vs_paper.rst", category="Tables"),
-        disagreements=report(f"{OUT}/tables/indicator_disagreements.csv",
+        disagreements=report(stage_output("regimes", "disagreements"),
                              caption="../report/indicator_disagreements.rst", category="Tables"),
     params:
-        code=code_digest("analysis"),
+        config=stage_config("regimes"),
+        code=stage_code("regimes"),
     log:
         log_path("regimes"),
     threads: 1
@@ -28,5 +29,4 @@ rule regimes:
 
 
 if SWEEPS:
-    register_target("regimes", [f"{OUT}/tables/regimes.csv", f"{OUT}/tables/regimes_vs_paper.csv",
-                                f"{OUT}/tables/indicator_disagreements.csv"])
+    register_target("regimes", [stage_output("regimes", k) for k in STAGES["regimes"].outputs])

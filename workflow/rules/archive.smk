@@ -12,10 +12,10 @@ rule archive:
         files=archive_files,
         requirements=[p for p in ["envs/requirements.txt"] if Path(p).is_file()],
     output:
-        directory(f"{OUT}/archive"),
+        archive=directory(stage_output("archive", "archive")),
     params:
-        config=lambda wildcards: subtree(config, *config.keys()),
-        out=lambda wildcards, output: str(Path(output[0]).parent),
+        config=stage_config("archive"),
+        code=stage_code("archive"),
     log:
         log_path("archive"),
     threads: 1

@@ -5,10 +5,10 @@ rule fractal_backlash:
     message:
         "Fractal (W–M) backlash b_h(phase) per fractal dimension"
     output:
-        f"{OUT}/intermediate/fractal_backlash.nc",
+        fractal_backlash=stage_output("fractal_backlash", "fractal_backlash"),
     params:
-        config=section("backlash", "gear"),
-        code=code_digest("backlash.py", "io.py"),
+        config=stage_config("fractal_backlash"),
+        code=stage_code("fractal_backlash"),
     log:
         log_path("fractal_backlash"),
     threads: 1
@@ -25,13 +25,14 @@ rule table1:
     message:
         "Table 1: mean backlash per fractal dimension"
     input:
-        f"{OUT}/intermediate/fractal_backlash.nc",
+        unpack(stage_inputs("table1")),
     output:
-        csv=report(f"{OUT}/tables/table1_mean_backlash.csv", caption="../report/table1.rst",
+        csv=report(stage_output("table1", "csv"), caption="../report/table1.rst",
                    category="Tables"),
-        nc=f"{OUT}/tables/table1_mean_backlash.nc",
+        nc=stage_output("table1", "nc"),
     params:
-        code=code_digest("backlash.py"),
+        config=stage_config("table1"),
+        code=stage_code("table1"),
     log:
         log_path("table1"),
     threads: 1
@@ -48,14 +49,14 @@ rule fig03:
     message:
         "Fig. 3: fractal backlash for each fractal dimension"
     input:
-        f"{OUT}/intermediate/fractal_backlash.nc",
+        stage_output("fractal_backlash", "fractal_backlash"),
     output:
         pdf=f"{OUT}/figures/fig03_fractal_backlash.pdf",
         png=report(f"{OUT}/figures/fig03_fractal_backlash.png", caption="../report/fig03.rst",
                    category="Figures"),
     params:
         figures=section("figures")["figures"],
-        code=code_digest("plotting/fig03.py", "plotting/common.py"),
+        code=code_digest("geardyn.plotting.fig03"),
     log:
         log_path("fig03"),
     threads: 1
@@ -68,8 +69,7 @@ rule fig03:
         "../scripts/fig03.py"
 
 
-register_target("fractal_backlash", [f"{OUT}/intermediate/fractal_backlash.nc"])
-register_target("table1", [f"{OUT}/tables/table1_mean_backlash.csv",
-                           f"{OUT}/tables/table1_mean_backlash.nc"])
+register_target("fractal_backlash", [stage_output("fractal_backlash", "fractal_backlash")])
+register_target("table1", [stage_output("table1", k) for k in STAGES["table1"].outputs])
 register_target("fig03", [f"{OUT}/figures/fig03_fractal_backlash.pdf",
                           f"{OUT}/figures/fig03_fractal_backlash.png"])

@@ -1,10 +1,9 @@
 # Helpers shared by every stage: output paths, config subtrees, code digests, targets.
-import hashlib
-import json
 from pathlib import Path
 
 import geardyn
 from geardyn.config import subtree
+from geardyn.stage import all_stages, module_digest
 
 RUN = config["run"]
 # The conda environment of every rule (used with --software-deployment-method conda).
@@ -31,17 +30,41 @@ def section(*keys):
     return subtree(config, *keys)
 
 
+# ---- stages: params, code digests and inputs from their declarations (geardyn.stage) ----
+STAGES = {s.name: s for s in all_stages()}
+# output name -> path template under OUT, for inputs named after another stage's output
+STAGE_OUTPUTS = {k: o.path for s in STAGES.values() for k, o in s.outputs.items()}
+
+
+def stage_config(name):
+    """A rule's ``params.config``: the stage's config slice (per wildcards if it selects)."""
+    stage = STAGES[name]
+    if stage.select is None:
+        return stage.config(config)
+    return lambda wildcards: stage.config(config, **dict(wildcards.items()))
+
+
+def stage_code(name):
+    """Digest of the source in the import closure of the stage's modules."""
+    return STAGES[name].code_digest(PACKAGE_DIR)
+
+
+def stage_output(name, output):
+    return f"{OUT}/{STAGES[name].outputs[output].path}"
+
+
+def stage_inputs(name):
+    """Input function: the upstream datasets the stage declares for this config."""
+    def inputs(wildcards):
+        return {n: f"{OUT}/" + STAGE_OUTPUTS[n].format(**dict(wildcards.items()))
+                for n in STAGES[name].inputs(config) if n in STAGE_OUTPUTS}
+
+    return inputs
+
+
 def code_digest(*modules):
-    """SHA-256 of the geardyn source files a rule depends on (module or package paths
-    relative to src/geardyn), so editing that code, and only that code, reruns the rule."""
-    h = hashlib.sha256()
-    for m in modules:
-        p = PACKAGE_DIR / m
-        files = sorted(p.rglob("*.py")) if p.is_dir() else [p]
-        for f in files:
-            h.update(str(f.relative_to(PACKAGE_DIR)).encode())
-            h.update(f.read_bytes())
-    return h.hexdigest()[:16]
+    """Digest of a rule that is not a stage (figures): import closure of the modules."""
+    return module_digest(*modules, package_dir=PACKAGE_DIR)
 
 
 def log_path(name):
@@ -55,43 +78,12 @@ def bench_path(name):
 # ---- dynamics ---------------------------------------------------------------------
 SWEEPS = config["sweeps"]
 CASES = config["cases"]
-# the EHL interpolation is part of the integration only with friction.model ehl
-DYNAMICS_MODULES = ("dynamics", "geometry.py", "io.py", "backlash.py",
-                    *(["friction/table.py"] if config["friction"]["model"] == "ehl" else []))
-DYNAMICS_CODE = code_digest(*DYNAMICS_MODULES)
-# an analysis continues integrations, plus the modules that compute the indicators (not
-# the tables or the paper statements)
-ANALYSIS_CODE = code_digest(*DYNAMICS_MODULES,
-                            *(f"analysis/{m}.py" for m in ("indicators", "periodicity",
-                                                           "regimes", "zero_one")))
-
-
-def model_params():
-    """The config an integration depends on, and nothing else (narrow reruns)."""
-    p = section("gear", "material", "operating", "dynamics", "solver")
-    b = config["backlash"]
-    p["backlash"] = dict(b) if b["model"] != "constant" else {
-        "model": b["model"], "half_backlash": b["half_backlash"]}
-    f = config["friction"]
-    p["friction"] = {"model": f["model"], "coefficient": f["coefficient"]}
-    return p
-
-
-def dynamics_inputs(wildcards):
-    """Upstream stage datasets the integration reads (only when the config uses them)."""
-    inputs = {}
-    if config["dynamics"]["mesh_stiffness"]["source"] != "rectangular" or config["dynamics"][
-        "load_sharing"
-    ] == "ltca":
-        inputs["mesh_stiffness"] = f"{OUT}/intermediate/mesh_stiffness.nc"
-    if config["friction"]["model"] == "ehl":
-        inputs["friction_table"] = f"{OUT}/intermediate/friction_table.nc"
-    return inputs
 
 
 def chunk_files(name, kind="chunk"):
     """Per-chunk files of a sweep: integrations (``chunk``) or their ``indicators``."""
-    return [f"{OUT}/sweeps/{name}/{kind}{k:03d}.nc" for k in range(SWEEPS[name]["chunks"])]
+    return [f"{OUT}/" + STAGE_OUTPUTS[kind].format(sweep=name, chunk=f"{k:03d}")
+            for k in range(SWEEPS[name]["chunks"])]
 
 
 # ---- figures ----------------------------------------------------------------------
@@ -113,10 +105,18 @@ def figure_files(fig):
 
 # ---- archive ----------------------------------------------------------------------
 def archive_datasets():
-    """The conventional dataset paths of this config that some rule can produce."""
-    names = [f"intermediate/{n}.nc" for n in ("mesh_stiffness", "friction_table", "fractal_backlash")]
-    names += [f"datasets/bifurcation_{s}.nc" for s in config.get("sweeps", {})]
-    names += [f"datasets/trajectory_{c}.nc" for c in config.get("cases", {})]
+    """The dataset paths of this config that some rule can produce: the stage outputs
+    under intermediate/ and datasets/, one per sweep or case where templated."""
+    names = []
+    for path in STAGE_OUTPUTS.values():
+        if not path.startswith(("intermediate/", "datasets/")):
+            continue
+        if "{sweep}" in path:
+            names += [path.format(sweep=s) for s in SWEEPS]
+        elif "{case}" in path:
+            names += [path.format(case=c) for c in CASES]
+        else:
+            names.append(path)
     paths = [f"{OUT}/{n}" for n in names]
     return [p for p in paths
             if any(r.name != "archive" and r.is_producer(p) for r in workflow.rules)]

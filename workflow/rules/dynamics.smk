@@ -1,19 +1,19 @@
 # Dynamics stage (MODEL §6-§7): chunked sweeps with continuation, assembly, trajectories.
-# Helpers (SWEEPS, CASES, model_params, dynamics_inputs, chunk_files): common.smk.
+# Params, inputs and code digests come from the stage declarations (geardyn.dynamics.stage,
+# geardyn.analysis.stage) through common.smk; a sweep's figure labels are not params here.
 
 rule sweep_chunk:
     message:
         "Sweep {wildcards.sweep}: integrating chunk {wildcards.chunk}"
     input:
-        unpack(dynamics_inputs),
+        unpack(stage_inputs("sweep_chunk")),
     output:
-        f"{OUT}/sweeps/{{sweep}}/chunk{{chunk}}.nc",
+        chunk=stage_output("sweep_chunk", "chunk"),
     wildcard_constraints:
         chunk="[0-9]{3}",
     params:
-        model=model_params(),
-        sweep=lambda w: SWEEPS[w.sweep],
-        code=DYNAMICS_CODE,
+        config=stage_config("sweep_chunk"),
+        code=stage_code("sweep_chunk"),
     log:
         f"{OUT}/logs/sweeps/{{sweep}}/chunk{{chunk}}.log",
     benchmark:
@@ -32,17 +32,14 @@ rule analyse_chunk:
     message:
         "Sweep {wildcards.sweep}: regime indicators of chunk {wildcards.chunk}"
     input:
-        unpack(dynamics_inputs),
-        chunk=f"{OUT}/sweeps/{{sweep}}/chunk{{chunk}}.nc",
+        unpack(stage_inputs("analyse_chunk")),
     output:
-        f"{OUT}/sweeps/{{sweep}}/indicators{{chunk}}.nc",
+        indicators=stage_output("analyse_chunk", "indicators"),
     wildcard_constraints:
         chunk="[0-9]{3}",
     params:
-        model=model_params(),
-        sweep=lambda w: SWEEPS[w.sweep],
-        analysis=config["analysis"],
-        code=ANALYSIS_CODE,
+        config=stage_config("analyse_chunk"),
+        code=stage_code("analyse_chunk"),
     log:
         f"{OUT}/logs/sweeps/{{sweep}}/indicators{{chunk}}.log",
     benchmark:
@@ -64,10 +61,10 @@ rule assemble_sweep:
         chunks=lambda w: chunk_files(w.sweep),
         indicators=lambda w: chunk_files(w.sweep, "indicators"),
     output:
-        f"{OUT}/datasets/bifurcation_{{sweep}}.nc",
+        bifurcation=stage_output("assemble_sweep", "bifurcation"),
     params:
-        sweep=lambda w: SWEEPS[w.sweep],
-        code=code_digest("dynamics/sweep.py", "dynamics/analyse.py", "io.py"),
+        config=stage_config("assemble_sweep"),
+        code=stage_code("assemble_sweep"),
     log:
         f"{OUT}/logs/assemble_{{sweep}}.log",
     threads: 1
@@ -84,13 +81,12 @@ rule trajectory:
     message:
         "Case {wildcards.case}: integrating the time history"
     input:
-        unpack(dynamics_inputs),
+        unpack(stage_inputs("trajectory")),
     output:
-        f"{OUT}/datasets/trajectory_{{case}}.nc",
+        trajectory=stage_output("trajectory", "trajectory"),
     params:
-        model=model_params(),
-        case=lambda w: CASES[w.case],
-        code=DYNAMICS_CODE,
+        config=stage_config("trajectory"),
+        code=stage_code("trajectory"),
     log:
         f"{OUT}/logs/trajectory_{{case}}.log",
     benchmark:
@@ -105,5 +101,7 @@ rule trajectory:
         "../scripts/trajectory.py"
 
 
-register_target("bifurcation", [f"{OUT}/datasets/bifurcation_{s}.nc" for s in SWEEPS])
-register_target("trajectories", [f"{OUT}/datasets/trajectory_{c}.nc" for c in CASES])
+register_target("bifurcation", [stage_output("assemble_sweep", "bifurcation").format(sweep=s)
+                                for s in SWEEPS])
+register_target("trajectories", [stage_output("trajectory", "trajectory").format(case=c)
+                                 for c in CASES])

@@ -18,7 +18,7 @@ for _fig in ("fig09", "fig11", "fig13"):
         params:
             panels=[SWEEPS[n]["panel"] for n in _names],
             figures=config["figures"],
-            code=code_digest("plotting/bifurcation.py", "plotting/common.py"),
+            code=code_digest("geardyn.plotting.bifurcation"),
         log:
             log_path(_fig),
         threads: 1
@@ -50,7 +50,7 @@ for _fig in ("fig10", "fig12", "fig14"):
         params:
             panels=[CASES[n]["panel"] for n in _names],
             figures=config["figures"],
-            code=code_digest("plotting/panels.py", "plotting/common.py", "analysis/spectrum.py"),
+            code=code_digest("geardyn.plotting.panels"),
         log:
             log_path(_fig),
         threads: 1

@@ -5,10 +5,10 @@ rule friction_table:
     message:
         "Friction table: EHL (Newton, Roelands, Dowson–Higginson, Ree–Eyring), Xu, Benedict–Kelley"
     output:
-        f"{OUT}/intermediate/friction_table.nc",
+        friction_table=stage_output("friction_table", "friction_table"),
     params:
-        config=section("gear", "material", "operating", "lubricant", "friction"),
-        code=code_digest("friction", "geometry.py"),
+        config=stage_config("friction_table"),
+        code=stage_code("friction_table"),
     log:
         log_path("friction_table"),
     benchmark:
@@ -27,14 +27,14 @@ rule fig06:
     message:
         "Fig. 6: friction coefficient against the slide-to-roll ratio (EHL, Xu, Benedict–Kelley, Coulomb)"
     input:
-        f"{OUT}/intermediate/friction_table.nc",
+        stage_output("friction_table", "friction_table"),
     output:
         pdf=f"{OUT}/figures/fig06_friction.pdf",
         png=report(f"{OUT}/figures/fig06_friction.png", caption="../report/fig06.rst",
                    category="Figures"),
     params:
         figures=section("figures")["figures"],
-        code=code_digest("plotting/fig06.py", "plotting/common.py"),
+        code=code_digest("geardyn.plotting.fig06"),
     log:
         log_path("fig06"),
     threads: 1
@@ -47,6 +47,6 @@ rule fig06:
         "../scripts/fig06.py"
 
 
-register_target("friction_table", [f"{OUT}/intermediate/friction_table.nc"])
+register_target("friction_table", [stage_output("friction_table", "friction_table")])
 register_target("fig06", [f"{OUT}/figures/fig06_friction.pdf",
                           f"{OUT}/figures/fig06_friction.png"])

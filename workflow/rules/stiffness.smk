@@ -5,10 +5,10 @@ rule mesh_stiffness:
     message:
         "Mesh stiffness K(phase) by LTCA (potential energy + contact), Ishikawa and ISO 6336-1"
     output:
-        f"{OUT}/intermediate/mesh_stiffness.nc",
+        mesh_stiffness=stage_output("mesh_stiffness", "mesh_stiffness"),
     params:
-        config=section("gear", "material", "operating", "stiffness"),
-        code=code_digest("stiffness", "geometry.py"),
+        config=stage_config("mesh_stiffness"),
+        code=stage_code("mesh_stiffness"),
     log:
         log_path("mesh_stiffness"),
     benchmark:
@@ -27,14 +27,14 @@ rule fig08:
     message:
         "Fig. 8: mesh stiffness, LTCA against Ishikawa and with tooth friction"
     input:
-        f"{OUT}/intermediate/mesh_stiffness.nc",
+        stage_output("mesh_stiffness", "mesh_stiffness"),
     output:
         pdf=f"{OUT}/figures/fig08_mesh_stiffness.pdf",
         png=report(f"{OUT}/figures/fig08_mesh_stiffness.png", caption="../report/fig08.rst",
                    category="Figures"),
     params:
         figures=section("figures")["figures"],
-        code=code_digest("plotting/fig08.py", "plotting/common.py"),
+        code=code_digest("geardyn.plotting.fig08"),
     log:
         log_path("fig08"),
     threads: 1
@@ -47,6 +47,6 @@ rule fig08:
         "../scripts/fig08.py"
 
 
-register_target("mesh_stiffness", [f"{OUT}/intermediate/mesh_stiffness.nc"])
+register_target("mesh_stiffness", [stage_output("mesh_stiffness", "mesh_stiffness")])
 register_target("fig08", [f"{OUT}/figures/fig08_mesh_stiffness.pdf",
                           f"{OUT}/figures/fig08_mesh_stiffness.png"])

@@ -1,7 +1,6 @@
 """Indicator agreement of existing sweep datasets, recomputed (read-only; docs/analysis.md §4).
 
-``python -m geardyn.analysis.agreement results/paper/datasets/bifurcation_*.nc
-[--observable x_sp]`` recomputes the indicators of each sweep with
+``geardyn agreement results/paper/datasets/bifurcation_*.nc [--observable x_sp]`` recomputes the indicators of each sweep with
 :func:`~geardyn.analysis.indicators.sweep_indicators` (no integration: the Poincaré points
 and λ1 stored in the dataset are reused) and prints, per sweep, the fraction of
 non-diverged values on which the indicators agree with the plain 0–1 test and with the
@@ -14,9 +13,7 @@ The recomputation sees only the stored record (``solver.recorded_periods``); the
 
 from __future__ import annotations
 
-import argparse
 import json
-from pathlib import Path
 
 import numpy as np
 
@@ -75,28 +72,18 @@ def agreement_summary(ds, *, observable: str = "x_sp",
     return out
 
 
-def main(argv=None) -> int:
+def print_agreement(datasets, observable: str = "x_sp", as_json: bool = False) -> None:
+    """Print the agreement summary of each sweep dataset (``geardyn agreement``)."""
     from ..io import read_dataset
 
-    ap = argparse.ArgumentParser(prog="python -m geardyn.analysis.agreement",
-                                 description=__doc__.split("\n\n")[0])
-    ap.add_argument("datasets", nargs="+", type=Path, help="bifurcation_*.nc sweep datasets")
-    ap.add_argument("--observable", default="x_sp", help="0-1 test observable (state name)")
-    ap.add_argument("--json", action="store_true", help="print one JSON line per sweep")
-    args = ap.parse_args(argv)
-    if not args.json:
+    if not as_json:
         print(f"{'sweep':8s} {'n':>5s} {'stored':>7s} {'plain':>7s} {'band':>7s} {'banded':>6s} {'extended':>8s} "
               + " ".join(f"{key:>19s}" for key, _ in CATEGORIES))
-    for path in args.datasets:
-        s = agreement_summary(read_dataset(path), observable=args.observable)
-        if args.json:
+    for path in datasets:
+        s = agreement_summary(read_dataset(path), observable=observable)
+        if as_json:
             print(json.dumps(s))
             continue
         print(f"{s['sweep']:8s} {s['n']:5d} {100 * s['stored']:6.1f}% {100 * s['plain']:6.1f}% "
               f"{100 * s['band_aware']:6.1f}% {s['banded']:6d} {s['extended']:8d} "
               + " ".join(f"{s[key]:19d}" for key, _ in CATEGORIES), flush=True)
-    return 0
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())

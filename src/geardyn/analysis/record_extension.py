@@ -23,9 +23,9 @@ from typing import Mapping, Sequence
 import numpy as np
 import xarray as xr
 
-from ..analysis import COUPLED_STATES, AnalysisSettings, analyse_poincare, indicator_dataset
-from .parameters import STATE_NAMES, GearModel
-from .simulate import Integrator
+from ..dynamics.parameters import STATE_NAMES, GearModel
+from ..dynamics.simulate import Integrator
+from .indicators import COUPLED_STATES, AnalysisSettings, analyse_poincare, indicator_dataset
 
 COUPLED = [STATE_NAMES.index(s) for s in COUPLED_STATES]
 EXTENSION_BATCH = 32

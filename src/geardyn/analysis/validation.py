@@ -1,7 +1,7 @@
 """Print the validation numbers of the analysis tools (the same checks as
 tests/analysis, with their reference values) and the cost of tangent propagation:
 
-    python -m geardyn.analysis.validation
+    geardyn validation
 
 Timings are wall-clock, best of 3, on whatever machine runs it (upper bounds on a
 shared machine).
@@ -30,7 +30,8 @@ def _best(f, repeat=3):
     return best
 
 
-def main() -> int:
+def print_validation() -> int:
+    """Print the validation table of the indicators (``geardyn validation``)."""
     x0 = np.array([1.0, 1.0, 20.0])
     lor = largest_lyapunov(lorenz_step(), x0, interval=1.0, n_intervals=20000, n_transient=50)
     spec = lyapunov_spectrum(lorenz_step(), x0, interval=1.0, n_intervals=4000, n_transient=50)
@@ -87,6 +88,3 @@ def main() -> int:
               f"{t / t0:.2f} |")
     return 0
 
-
-if __name__ == "__main__":  # pragma: no cover
-    raise SystemExit(main())

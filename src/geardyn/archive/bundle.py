@@ -31,9 +31,9 @@ from typing import Iterable, Mapping
 
 import yaml
 
-from . import __version__
-from .errors import GeardynError
-from .io import git_commit
+from .. import __version__
+from ..errors import GeardynError
+from ..io import git_commit
 
 SUMS = "SHA256SUMS"
 MANIFEST = "MANIFEST.json"
@@ -257,7 +257,7 @@ def dataset_markdown(path: str | Path, heading: str | None = None) -> str:
     """Markdown description of one geardyn dataset: title, dimensions, and a table of
     every coordinate and variable with its dimensions, type, ``units`` and ``long_name``
     (used to write ``docs/datasets.md`` from real files)."""
-    from .io import read_dataset
+    from ..io import read_dataset
 
     ds = read_dataset(path)
     dims = ", ".join(f"{k} = {v}" for k, v in ds.sizes.items()) or "none (scalars only)"
@@ -276,74 +276,3 @@ def dataset_markdown(path: str | Path, heading: str | None = None) -> str:
             out.append(f"| {label} | {', '.join(var.dims) or '-'} | {var.dtype} | "
                        f"`{var.attrs.get('units', '')}` | {ln}{extra} |")
     return "\n".join(out) + "\n"
-
-
-# ---- command line ----------------------------------------------------------------------
-
-def register(sub) -> None:
-    p = sub.add_parser("verify-archive", help="check an archive's SHA256SUMS; name changed files")
-    p.add_argument("directory", help="archive directory, e.g. results/paper/archive")
-    p.add_argument("--cf", action="store_true",
-                   help="also run the CF-1.11 compliance checker on every .nc file")
-    p.add_argument("--json", action="store_true", help="print the result as JSON")
-    p.set_defaults(func=_run_verify)
-
-    d = sub.add_parser("describe-dataset",
-                       help="print a Markdown table of a dataset's variables, units, long names")
-    d.add_argument("files", nargs="+", help="NetCDF files written by geardyn")
-    d.set_defaults(func=lambda args: print("\n".join(dataset_markdown(f) for f in args.files)) or 0)
-
-    q = sub.add_parser("archive", help="archive a run directory (datasets, figures, config)")
-    q.add_argument("run_dir", help="run directory, e.g. results/test")
-    q.add_argument("--out", help="archive directory (default: RUN_DIR/archive)")
-    q.add_argument("--requirements", default="envs/requirements.txt",
-                   help="pinned environment file to include (skipped if absent)")
-    from .cli import add_config_arguments
-
-    add_config_arguments(q)
-    q.set_defaults(func=_run_archive)
-
-
-def _run_verify(args) -> int:
-    from .cli import print_json
-
-    result = verify_archive(args.directory)
-    cf = {}
-    if args.cf:
-        for p in sorted(Path(args.directory).rglob("*.nc")):
-            fails = cf_compliance_failures(p)
-            if fails:
-                cf[p.relative_to(args.directory).as_posix()] = fails
-    ok = result.ok and not cf
-    if args.json:
-        print_json({"ok": ok, "verified": len(result.verified), "changed": result.changed,
-                    "missing": result.missing, "extra": result.extra,
-                    "malformed": result.malformed, "cf_failures": cf})
-    else:
-        for line in result.lines():
-            print(line)
-        for name, fails in cf.items():
-            for f in fails:
-                print(f"CF       {name}: {f}")
-        print(f"{'OK' if ok else 'FAILED'}: {len(result.verified)} of "
-              f"{len(result.verified) + len(result.changed) + len(result.missing)} listed "
-              f"files verified in {args.directory}")
-    return 0 if ok else 1
-
-
-def _run_archive(args) -> int:
-    from .config import load_config
-
-    config = load_config(args.config, args.set)
-    if Path(args.run_dir).resolve().name != config["run"]:
-        raise ArchiveError(f"run directory {args.run_dir} does not belong to the config's run "
-                           f"{config['run']!r}; allowed: the config of that run (--config) or "
-                           f"--set run={Path(args.run_dir).resolve().name}")
-    files = run_files(args.run_dir)
-    if not files:
-        raise ArchiveError(f"run directory {args.run_dir}: no datasets or figures found")
-    req = Path(args.requirements)
-    out = build_archive(args.out or Path(args.run_dir) / "archive", files, config=config,
-                        requirements=req if req.is_file() else None)
-    print(f"archived {len(files)} products to {out}")
-    return 0

@@ -1,13 +1,13 @@
-"""``geardyn backlash``: the fractal-backlash stage (eq. (6), MODEL §5) without Snakemake."""
+"""``geardyn backlash``: the fractal-backlash stage without Snakemake."""
 
 from __future__ import annotations
 
-from .cli import add_config_arguments, print_json
-from .config import load_config, subtree
+from ..stage import add_command, add_config_arguments, cli_config, print_json
+from .stage import FRACTAL_BACKLASH
 
 
 def register(sub) -> None:
-    p = sub.add_parser("backlash", help="tabulate the fractal (W–M) backlash per D, with statistics")
+    p = add_command(sub, "backlash", FRACTAL_BACKLASH.help)
     add_config_arguments(p)
     p.add_argument("--out", help="write the stage dataset (NetCDF) to this path")
     p.add_argument("--json", action="store_true",
@@ -35,14 +35,9 @@ def summary(ds) -> dict:
 
 
 def run(args) -> int:
-    from .backlash import build_dataset
-    from .io import write_dataset
-
-    config = load_config(args.config, args.set)
-    ds = build_dataset(config)
-    if args.out:
-        write_dataset(ds, args.out, title="Fractal (W–M) half backlash per fractal dimension",
-                      config=subtree(config, "backlash", "gear"))
+    config = cli_config(args)
+    ds = FRACTAL_BACKLASH.run(FRACTAL_BACKLASH.config(config), {},
+                              {"fractal_backlash": args.out})["fractal_backlash"]
     if args.json or not args.out:
         print_json(summary(ds))
     return 0

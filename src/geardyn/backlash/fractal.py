@@ -37,7 +37,7 @@ from typing import Mapping
 
 import numpy as np
 
-from .errors import ConfigError
+from ..errors import ConfigError
 
 _KEY = "backlash.fractal"
 

@@ -1,83 +1,90 @@
-"""``geardyn sweep``, ``geardyn point`` and ``geardyn trajectory``."""
+"""``geardyn sweep``, ``geardyn point`` and ``geardyn trajectory``: the dynamics (and, for
+sweeps, the analysis) stages without Snakemake, through the same entry points."""
 
 from __future__ import annotations
 
-import argparse
-
-from ..cli import add_config_arguments, print_json
-from ..config import load_config, subtree
 from ..errors import ConfigError
-from ..io import read_dataset, write_dataset
+from ..stage import (add_command, add_config_arguments, add_input_arguments, cli_config,
+                     non_negative, open_input, positive, print_json)
+from .stage import SWEEP_CHUNK, TRAJECTORY
 
-# The config sections an integration depends on (its provenance).
-MODEL_SECTIONS = ("gear", "material", "operating", "dynamics", "backlash", "friction", "solver")
+UPSTREAM = ("mesh_stiffness", "friction_table")
 
 
 def register(sub) -> None:
-    p = sub.add_parser("sweep", help="integrate a bifurcation sweep (or one chunk of it)")
+    p = add_command(sub, "sweep", "integrate a bifurcation sweep (or one chunk of it), "
+                    "analyse it and write its bifurcation dataset")
     add_config_arguments(p)
     p.add_argument("--sweep", required=True, help="sweep name (config key under 'sweeps')")
-    p.add_argument("--chunk", type=int, help="chunk index K (0-based); default: all chunks")
-    p.add_argument("--of", type=int, help="number of chunks N (default: the sweep's 'chunks')")
-    p.add_argument("--mesh-stiffness", help="mesh_stiffness.nc (default: computed in-process)")
-    p.add_argument("--friction-table", help="friction_table.nc (needed by friction.model ehl)")
+    p.add_argument("--chunk", type=non_negative, help="chunk index K (0-based); default: all")
+    p.add_argument("--of", type=positive,
+                   help="number of chunks N (default: the sweep's 'chunks')")
+    add_input_arguments(p, *UPSTREAM)
     p.add_argument("--out", required=True, help="output NetCDF file")
     p.set_defaults(func=run_sweep)
 
-    p = sub.add_parser("point", help="integrate one parameter point and print its summary")
+    p = add_command(sub, "point", "integrate one parameter point and print its summary")
     add_config_arguments(p)
-    p.add_argument("--mesh-stiffness", help="mesh_stiffness.nc (default: computed in-process)")
-    p.add_argument("--friction-table", help="friction_table.nc (needed by friction.model ehl)")
+    add_input_arguments(p, *UPSTREAM)
     p.add_argument("--json", action="store_true", help="print JSON (the only format)")
     p.set_defaults(func=run_point)
 
-    p = sub.add_parser("trajectory", help="integrate one case and write its time history")
+    p = add_command(sub, "trajectory", TRAJECTORY.help)
     add_config_arguments(p)
     p.add_argument("--case", required=True, help="case name (config key under 'cases')")
-    p.add_argument("--mesh-stiffness", help="mesh_stiffness.nc (default: computed in-process)")
-    p.add_argument("--friction-table", help="friction_table.nc (needed by friction.model ehl)")
+    add_input_arguments(p, *UPSTREAM)
     p.add_argument("--out", required=True, help="output NetCDF file")
     p.set_defaults(func=run_trajectory)
 
 
-def _upstream(path):
-    """An upstream stage dataset (mesh stiffness, friction table) if its path is given."""
-    return read_dataset(path) if path else None
+def _inputs(args) -> dict:
+    """The upstream datasets given on the command line, read (one-line errors)."""
+    return {n: open_input(getattr(args, n), "--" + n.replace("_", "-"))
+            for n in UPSTREAM if getattr(args, n, None)}
 
 
-def solver_settings(config) -> dict:
-    return {"method": "fixed-step classical RK4 on a mesh-synchronous grid with dead-zone "
-                      "crossing location (geardyn.dynamics.kernel)", **config["solver"]}
+def _named(config, key: str, name: str, option: str) -> None:
+    if name not in config[key]:
+        raise ConfigError(f"{option} {name!r}: not in '{key}'; allowed: "
+                          f"{', '.join(config[key]) or 'none (the config has no ' + key + ')'}")
 
 
 def run_sweep(args) -> int:
-    from .analyse import analyse_chunk, with_indicators
-    from .sweep import assemble, sweep_chunk
+    from ..analysis.stage import ANALYSE_CHUNK, ASSEMBLE_SWEEP
 
-    config = load_config(args.config, args.set)
-    if args.sweep not in config["sweeps"]:
-        raise ConfigError(f"--sweep {args.sweep!r}: not in 'sweeps' (have: "
-                          f"{', '.join(config['sweeps']) or 'none'})")
+    config = cli_config(args)
+    _named(config, "sweeps", args.sweep, "--sweep")
     sweep = config["sweeps"][args.sweep]
     n = args.of or sweep["chunks"]
+    if n > sweep["points"]:
+        raise ConfigError(f"--of {n}: more chunks than the {sweep['points']} points of sweep "
+                          f"{args.sweep!r}; allowed: 1 to {sweep['points']}")
+    if args.chunk is not None and args.chunk >= n:
+        raise ConfigError(f"--chunk {args.chunk}: allowed: 0 to {n - 1} (--of {n})")
     ks = [args.chunk] if args.chunk is not None else range(n)
-    up = _upstream(args.mesh_stiffness), _upstream(args.friction_table)
-    parts = [sweep_chunk(config, args.sweep, k, n, *up) for k in ks]
-    # as the workflow's analyse_chunk + assemble_sweep: indicators per chunk, then join
-    parts = [with_indicators(p, analyse_chunk(p, config, *up)) for p in parts]
-    ds = parts[0] if len(parts) == 1 else assemble(parts)
-    write_dataset(ds, args.out, title=f"Bifurcation sweep {args.sweep}",
-                  config={**subtree(config, *MODEL_SECTIONS, "analysis"), "sweep": sweep},
-                  solver=solver_settings(config))
+    up = _inputs(args)
+    chunks, indicators = [], []
+    for k in ks:   # as the workflow: sweep_chunk, analyse_chunk per chunk, then assemble
+        c = SWEEP_CHUNK.run(SWEEP_CHUNK.config(config, sweep=args.sweep), up, {},
+                            sweep=args.sweep, chunk=k, chunks=n)["chunk"]
+        chunks.append(c)
+        indicators.append(ANALYSE_CHUNK.run(ANALYSE_CHUNK.config(config, sweep=args.sweep),
+                                            {**up, "chunk": c}, {}, sweep=args.sweep,
+                                            chunk=f"{k:03d}")["indicators"])
+    ds = ASSEMBLE_SWEEP.run(ASSEMBLE_SWEEP.config(config, sweep=args.sweep),
+                            {"chunks": chunks, "indicators": indicators},
+                            {"bifurcation": args.out}, sweep=args.sweep)["bifurcation"]
+    agree = 100 * float(ds["indicators_agree"].mean())
+    print(f"sweep {args.sweep}: {ds.sizes['value']} values x {ds.sizes['direction']} "
+          f"directions in {len(ks)} chunk(s), indicators agree on {agree:.1f} % -> {args.out}")
     return 0
 
 
 def point_payload(config, mesh_stiffness=None, friction_table=None) -> dict:
     """The ``geardyn point`` summary (also used by tests)."""
-    from .sweep import point, point_summary
-
     from ..analysis import AnalysisSettings
-    from .analyse import analyse_point
+    from ..analysis.record_extension import analyse_point
+    from .sweep import point, point_summary
 
     model, res = point(config, mesh_stiffness=mesh_stiffness, friction_table=friction_table)
     out = point_summary(model, res)
@@ -90,23 +97,15 @@ def point_payload(config, mesh_stiffness=None, friction_table=None) -> dict:
 
 
 def run_point(args) -> int:
-    config = load_config(args.config, args.set)
-    print_json(point_payload(config, _upstream(args.mesh_stiffness),
-                             _upstream(args.friction_table)))
+    config = cli_config(args)
+    print_json(point_payload(config, **_inputs(args)))
     return 0
 
 
 def run_trajectory(args) -> int:
-    from .sweep import point, trajectory_dataset
-
-    config = load_config(args.config, args.set)
-    if args.case not in config["cases"]:
-        raise ConfigError(f"--case {args.case!r}: not in 'cases'")
-    case = config["cases"][args.case]
-    model, res = point(config, case["set"], _upstream(args.mesh_stiffness),
-                       record_trajectory=True, friction_table=_upstream(args.friction_table))
-    ds = trajectory_dataset(model, res, args.case)
-    write_dataset(ds, args.out, title=f"Trajectory of case {args.case}",
-                  config={**subtree(config, *MODEL_SECTIONS), "case": case},
-                  solver=solver_settings(config))
+    config = cli_config(args)
+    _named(config, "cases", args.case, "--case")
+    TRAJECTORY.run(TRAJECTORY.config(config, case=args.case), _inputs(args),
+                   {"trajectory": args.out}, case=args.case)
+    print(args.out)
     return 0

@@ -47,6 +47,33 @@ SCALAR_PARAMETERS = {
 }
 
 
+def needs_mesh_stiffness(config: Mapping) -> bool:
+    """Whether the model reads the stiffness-stage dataset (``ltca_*`` stiffness or
+    ``ltca`` load sharing)."""
+    dyn = config["dynamics"]
+    return dyn["mesh_stiffness"]["source"] != "rectangular" or dyn["load_sharing"] == "ltca"
+
+
+def needs_friction_table(config: Mapping) -> bool:
+    """Whether the model reads the friction-stage dataset (``friction.model: ehl``)."""
+    return config["friction"]["model"] == "ehl"
+
+
+def model_config(config: Mapping) -> dict:
+    """The config an integration depends on, and nothing else (its rule params): the
+    model sections and ``solver``; of ``backlash`` the W–M settings only when the model
+    is fractal; of ``friction`` the law and μ0 (an EHL table arrives as a dataset)."""
+    from ..config import subtree
+
+    out = subtree(config, "gear", "material", "operating", "dynamics", "solver")
+    b = subtree(config, "backlash")["backlash"]
+    out["backlash"] = b if b["model"] != "constant" else {
+        "model": b["model"], "half_backlash": b["half_backlash"]}
+    f = config["friction"]
+    out["friction"] = {"model": f["model"], "coefficient": f["coefficient"]}
+    return out
+
+
 @dataclass(frozen=True)
 class SupportGroups:
     """Dimensionless support stiffness, damping and half clearance of one direction."""
@@ -118,7 +145,7 @@ class GearModel:
         dyn, op = config["dynamics"], config["operating"]
         ms = dyn["mesh_stiffness"]
         source = ms["source"]
-        if mesh_stiffness is None and (source != "rectangular" or dyn["load_sharing"] == "ltca"):
+        if mesh_stiffness is None and needs_mesh_stiffness(config):
             if "stiffness" not in config:
                 raise ConfigError(f"key 'dynamics.mesh_stiffness.source': value {source!r} "
                                   "needs the mesh-stiffness dataset or the 'stiffness' section")
@@ -169,7 +196,7 @@ class GearModel:
                                  side[f"clearance_{axis}"] / b_c)
 
         friction_model = config["friction"]["model"]
-        if friction_model == "ehl" and friction_table is None:
+        if needs_friction_table(config) and friction_table is None:
             raise ConfigError("key 'friction.model': value 'ehl' needs the friction table "
                               "(intermediate/friction_table.nc, geardyn friction-table)")
         sp, sg = dyn["supports"]["pinion"], dyn["supports"]["gear"]

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Sequence
+from typing import Mapping, Sequence
 
 import numpy as np
 
@@ -88,3 +88,9 @@ class Integrator:
                 stats, status, traj, force, lle, 0, n_batch)
         lle_out = lle if lyapunov else np.full(n_batch, np.nan)
         return BatchResult(y, poincare, stats, status, traj, force, lle_out, grid)
+
+
+def solver_settings(config: Mapping) -> dict:
+    """The solver provenance of an integration dataset: the method and ``solver``."""
+    return {"method": "fixed-step classical RK4 on a mesh-synchronous grid with dead-zone "
+                      "crossing location (geardyn.dynamics.kernel)", **config["solver"]}

@@ -187,7 +187,7 @@ def _sweep_dataset(base, sweep, name, values, index, directions, poincare, stats
                                "units": "min-1"})
     ds.attrs.update({
         "sweep": name, "parameter": param, "parameter_long_name": long_name,
-        "parameter_units": units, "figure": sweep["figure"], "panel": sweep["panel"],
+        "parameter_units": units,
         "dimensionless_groups_json": _groups_json(base),
     })
     return ds

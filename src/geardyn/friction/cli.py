@@ -1,33 +1,51 @@
-"""``geardyn ehl`` (one line-contact EHL solve) and ``geardyn friction-table``."""
+"""``geardyn ehl`` (one line-contact EHL solve), ``geardyn friction-table`` (the stage)
+and ``geardyn ehl-verification`` (the solver's verification tables)."""
 
 from __future__ import annotations
 
 import argparse
 
-from .. import cli as _cli
-from ..config import load_config, subtree
-from ..io import write_dataset
+from ..stage import (add_command, add_config_arguments, cli_config, positive, print_json)
+from .stage import STAGE
+
+
+def _positive_float(text: str) -> float:
+    value = float(text)
+    if not value > 0 or value == float("inf"):
+        raise argparse.ArgumentTypeError(f"value {text}: allowed: a finite number > 0")
+    return value
+
+
+def _slide_roll(text: str) -> float:
+    value = float(text)
+    if not -2.0 <= value <= 2.0:   # |u_s - u_p| <= u_s + u_p for rolling contact
+        raise argparse.ArgumentTypeError(f"value {text}: allowed: -2 <= S_r <= 2")
+    return value
 
 
 def register(sub) -> None:
-    p = sub.add_parser("ehl", help="solve one isothermal line-contact EHL point (SI units)")
-    p.add_argument("--load-per-width", type=float, required=True, metavar="W",
+    p = add_command(sub, "ehl", "solve one isothermal line-contact EHL point (SI units)")
+    p.add_argument("--load-per-width", type=_positive_float, required=True, metavar="W",
                    help="normal load per unit face width w (N/m)")
-    p.add_argument("--radius", type=float, required=True, metavar="R",
+    p.add_argument("--radius", type=_positive_float, required=True, metavar="R",
                    help="reduced radius of curvature R (m)")
-    p.add_argument("--u-mean", type=float, required=True, metavar="U",
+    p.add_argument("--u-mean", type=_positive_float, required=True, metavar="U",
                    help="entrainment speed u_sp = (u_s + u_p)/2 (m/s)")
-    p.add_argument("--slide-roll", type=float, default=0.0, metavar="S",
-                   help="slide-to-roll ratio S_r = (u_s - u_p)/u_sp (1)")
+    p.add_argument("--slide-roll", type=_slide_roll, default=0.0, metavar="S",
+                   help="slide-to-roll ratio S_r = (u_s - u_p)/u_sp, -2 to 2 (1)")
     p.add_argument("--json", action="store_true", help="print the result as JSON")
-    _cli.add_config_arguments(p)
+    add_config_arguments(p)
     p.set_defaults(func=_run_ehl)
 
-    t = sub.add_parser("friction-table", help="build the friction table (NetCDF)")
-    _cli.add_config_arguments(t)
+    t = add_command(sub, "friction-table", STAGE.help)
+    add_config_arguments(t)
     t.add_argument("--out", required=True, help="output file (.nc)")
-    t.add_argument("--workers", type=int, default=None, help="worker processes")
+    t.add_argument("--workers", type=positive, default=None, help="worker processes")
     t.set_defaults(func=_run_table)
+
+    v = add_command(sub, "ehl-verification", "print the verification tables of the EHL solver")
+    v.add_argument("--nodes", type=positive, default=201, help="grid nodes of the first grid")
+    v.set_defaults(func=lambda args: _run_verification(args.nodes))
 
 
 def solve_point(config, load_per_width: float, radius: float, u_mean: float,
@@ -60,10 +78,10 @@ def solve_point(config, load_per_width: float, radius: float, u_mean: float,
 
 
 def _run_ehl(args: argparse.Namespace) -> int:
-    config = load_config(args.config, args.set)
+    config = cli_config(args)
     out = solve_point(config, args.load_per_width, args.radius, args.u_mean, args.slide_roll)
     if args.json:
-        _cli.print_json(out)
+        print_json(out)
     else:
         for k in sorted(out):
             print(f"{k:28s} {out[k]}")
@@ -71,13 +89,14 @@ def _run_ehl(args: argparse.Namespace) -> int:
 
 
 def _run_table(args: argparse.Namespace) -> int:
-    from .table import build_friction_table
-
-    config = load_config(args.config, args.set)
-    ds = build_friction_table(config, workers=args.workers)
-    write_dataset(ds, args.out, title="Tooth friction table (EHL, Xu, Benedict-Kelley)",
-                  config=subtree(config, "gear", "material", "operating", "lubricant",
-                                 "friction"),
-                  solver=config["friction"]["ehl"])
+    config = cli_config(args)
+    STAGE.run(STAGE.config(config), {}, {"friction_table": args.out}, threads=args.workers)
     print(args.out)
+    return 0
+
+
+def _run_verification(nodes: int) -> int:
+    from .verification import print_verification
+
+    print_verification(nodes)
     return 0

@@ -1,6 +1,6 @@
 """Verification tables of the EHL solver (docs/friction.md), printed by
 
-    .venv/bin/python -m geardyn.friction.verification [--nodes 201]
+    geardyn ehl-verification [--nodes 201]
 
 * h_c / h_c,Moes over a grid of Moes parameters (M, L) (Barus, incompressible: the fit's
   assumptions), on the given grid and on twice as many nodes (grid convergence);
@@ -10,7 +10,6 @@
 
 from __future__ import annotations
 
-import argparse
 import math
 
 from ..config import load_config
@@ -68,13 +67,11 @@ def paper_point_rows(slide_roll=(0.1, 0.2, 0.5, 1.0, 2.0), speeds=(1.0, 2.0, 3.0
     return w, r, ph, rows
 
 
-def main(argv=None) -> None:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--nodes", type=int, default=201)
-    args = ap.parse_args(argv)
-    print(f"| M | L | p_h [GPa] | h_c/h_Moes ({args.nodes}) | h_c/h_Moes ({2 * args.nodes - 1})"
+def print_verification(nodes: int = 201) -> None:
+    """Print the verification tables (``geardyn ehl-verification``)."""
+    print(f"| M | L | p_h [GPa] | h_c/h_Moes ({nodes}) | h_c/h_Moes ({2 * nodes - 1})"
           " | change | p_max/p_h |\n|---|---|---|---|---|---|---|")
-    for m, l_, ph, r1, r2, ch, sp in moes_rows(args.nodes):
+    for m, l_, ph, r1, r2, ch, sp in moes_rows(nodes):
         print(f"| {m:g} | {l_:g} | {ph / 1e9:.2f} | {r1:.3f} | {r2:.3f} | {100 * ch:+.2f} % | {sp:.2f} |")
     w, r, ph, rows = paper_point_rows()
     print(f"\nPaper operating point: w = {w:.4g} N/m, R = {r * 1e3:.3f} mm, p_h = {ph / 1e9:.3f} GPa")
@@ -82,6 +79,3 @@ def main(argv=None) -> None:
     for u, sr, a, b, c in rows:
         print(f"| {u:g} | {sr:g} | {a:.4f} | {b:.4f} | {c:.4f} |")
 
-
-if __name__ == "__main__":
-    main()

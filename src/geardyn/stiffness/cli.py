@@ -2,12 +2,12 @@
 
 from __future__ import annotations
 
-from ..cli import add_config_arguments, print_json
-from ..config import load_config, subtree
+from ..stage import add_command, add_config_arguments, cli_config, print_json
+from .stage import STAGE
 
 
 def register(sub) -> None:
-    p = sub.add_parser("stiffness", help="mesh stiffness by LTCA, Ishikawa and ISO 6336-1")
+    p = add_command(sub, "stiffness", STAGE.help)
     add_config_arguments(p)
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
     p.add_argument("--output", help="also write the dataset (NetCDF) to this path")
@@ -15,14 +15,10 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
-    from ..io import write_dataset
-    from .stage import compute_mesh_stiffness, summary
+    from .stage import summary
 
-    config = load_config(args.config, args.set)
-    ds = compute_mesh_stiffness(config)
-    if args.output:
-        write_dataset(ds, args.output, title="geardyn mesh stiffness (LTCA, Ishikawa, ISO 6336-1)",
-                      config=subtree(config, "gear", "material", "operating", "stiffness"))
+    config = cli_config(args)
+    ds = STAGE.run(STAGE.config(config), {}, {"mesh_stiffness": args.output})["mesh_stiffness"]
     out = summary(ds)
     if args.json:
         print_json(out)

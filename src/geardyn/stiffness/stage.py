@@ -16,6 +16,7 @@ import numpy as np
 import xarray as xr
 
 from ..geometry import GearPair
+from ..stage import Output, Stage, write_output
 from . import fourier, ishikawa
 from .contact import ContactLaw, WeberContact
 from .iso6336 import iso_stiffness
@@ -190,3 +191,25 @@ def summary(ds: xr.Dataset) -> dict:
     for mu in ds["friction_coefficient"].values:
         out[f"k_mean_mu_{mu:g}_N_per_m"] = float(ds["stiffness_mean"].sel(friction_coefficient=mu))
     return out
+
+
+# ---- the stage declaration ---------------------------------------------------------------
+def run(config, inputs, outputs, *, log=None, **_):
+    """The stage's entry point: compute, write ``outputs['mesh_stiffness']`` if given."""
+    ds = compute_mesh_stiffness(config)
+    write_output(STAGE, "mesh_stiffness", ds, outputs, config=config)
+    if log:
+        for key, value in summary(ds).items():
+            log.info("%s = %.6g", key, value)
+    return {"mesh_stiffness": ds}
+
+
+STAGE = Stage(
+    "mesh_stiffness", sections=("gear", "material", "operating", "stiffness"),
+    modules=("geardyn.stiffness.stage",),
+    outputs={"mesh_stiffness": Output("intermediate/mesh_stiffness.nc",
+                                      "Mesh stiffness of the spur pair (LTCA, Ishikawa, "
+                                      "ISO 6336-1)")},
+    run=run, help="mesh stiffness by LTCA, Ishikawa and ISO 6336-1")
+
+STAGES = (STAGE,)

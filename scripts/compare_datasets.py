@@ -1,0 +1,126 @@
+#!/usr/bin/env python3
+"""Compare two result trees dataset by dataset, variable by variable, to the bit.
+
+    python scripts/compare_datasets.py results/test /path/to/other/results/test
+
+Every NetCDF file (``*.nc``) present in either tree is opened raw (no CF decoding) and
+each variable and coordinate is compared for dtype, dimensions, shape, bytes and
+attributes; global attributes are compared too, except the provenance that names the
+run itself (commit, command, creation, versions).  CSV tables are compared byte for
+byte.  Prints one line per file and a summary; exit status 0 only if every file matches.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+import numpy as np
+import xarray as xr
+
+# Global attributes that describe where and when a file was made, not its data.
+RUN_ATTRS = {"history", "date_created", "git_commit", "geardyn_version", "command",
+             "package_versions_json", "source", "geardyn_commit", "created"}
+
+
+def _same_bits(a: np.ndarray, b: np.ndarray) -> bool:
+    if a.dtype != b.dtype or a.shape != b.shape:
+        return False
+    if a.dtype.kind in "OUS":
+        return bool(np.array_equal(a, b))
+    return np.ascontiguousarray(a).tobytes() == np.ascontiguousarray(b).tobytes()
+
+
+def _attrs_equal(a: dict, b: dict) -> bool:
+    if a.keys() != b.keys():
+        return False
+    return all(_same_bits(np.asarray(a[k]), np.asarray(b[k])) for k in a)
+
+
+def compare_netcdf(pa: Path, pb: Path) -> list[str]:
+    """Differences between two NetCDF files (empty: identical data and attributes)."""
+    out = []
+    with xr.open_dataset(pa, decode_cf=False, mask_and_scale=False) as a, \
+            xr.open_dataset(pb, decode_cf=False, mask_and_scale=False) as b:
+        names = sorted(set(a.variables) | set(b.variables))
+        for n in names:
+            if n not in a.variables or n not in b.variables:
+                out.append(f"{n}: only in {'A' if n in a.variables else 'B'}")
+                continue
+            va, vb = a.variables[n], b.variables[n]
+            if va.dims != vb.dims:
+                out.append(f"{n}: dims {va.dims} vs {vb.dims}")
+                continue
+            xa, xb = va.values, vb.values
+            if not _same_bits(xa, xb):
+                detail = ""
+                if xa.shape == xb.shape and xa.dtype.kind in "fiu" and xb.dtype.kind in "fiu":
+                    with np.errstate(invalid="ignore"):
+                        d = np.abs(xa.astype(float) - xb.astype(float))
+                    detail = f", max |A-B| = {np.nanmax(d) if np.isfinite(d).any() else 'nan'}"
+                out.append(f"{n}: values differ ({xa.dtype}{list(xa.shape)} vs "
+                           f"{xb.dtype}{list(xb.shape)}{detail})")
+            if not _attrs_equal(dict(va.attrs), dict(vb.attrs)):
+                keys = sorted(k for k in set(va.attrs) | set(vb.attrs)
+                              if k not in va.attrs or k not in vb.attrs
+                              or not _same_bits(np.asarray(va.attrs[k]), np.asarray(vb.attrs[k])))
+                out.append(f"{n}: attributes differ ({', '.join(keys)})")
+        ga = {k: v for k, v in a.attrs.items() if k not in RUN_ATTRS}
+        gb = {k: v for k, v in b.attrs.items() if k not in RUN_ATTRS}
+        keys = sorted(k for k in set(ga) | set(gb)
+                      if k not in ga or k not in gb
+                      or not _same_bits(np.asarray(ga[k]), np.asarray(gb[k])))
+        if keys:
+            out.append("global attributes differ: " + ", ".join(keys))
+    return out
+
+
+def compare_trees(a: Path, b: Path) -> tuple[int, list[tuple[str, list[str]]]]:
+    """(files compared, [(relative path, differences)] for every file that differs)."""
+    rel = lambda root: {p.relative_to(root).as_posix() for p in root.rglob("*")  # noqa: E731
+                        if p.suffix in (".nc", ".csv") and p.is_file()
+                        and "archive" not in p.relative_to(root).parts}
+    files = sorted(rel(a) | rel(b))
+    bad = []
+    for name in files:
+        pa, pb = a / name, b / name
+        if not pa.exists() or not pb.exists():
+            bad.append((name, [f"only in {'A' if pa.exists() else 'B'}"]))
+            continue
+        if name.endswith(".csv"):
+            if pa.read_bytes() != pb.read_bytes():
+                la, lb = pa.read_text().splitlines(), pb.read_text().splitlines()
+                diff = [f"line {i + 1}: {x!r} vs {y!r}" for i, (x, y) in enumerate(zip(la, lb))
+                        if x != y][:3]
+                bad.append((name, diff or [f"{len(la)} vs {len(lb)} lines"]))
+            continue
+        d = compare_netcdf(pa, pb)
+        if d:
+            bad.append((name, d))
+    return len(files), bad
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("a", type=Path, help="result tree A, e.g. results/test")
+    ap.add_argument("b", type=Path, help="result tree B")
+    args = ap.parse_args(argv)
+    for p in (args.a, args.b):
+        if not p.is_dir():
+            print(f"compare_datasets: error: {p}: no such directory", file=sys.stderr)
+            return 2
+    n, bad = compare_trees(args.a, args.b)
+    for name, diffs in bad:
+        print(f"DIFFERS  {name}")
+        for d in diffs:
+            print(f"         {d}")
+    nc = sum(1 for _ in args.a.rglob("*.nc"))
+    print(f"{'IDENTICAL' if not bad else 'DIFFERENT'}: {n - len(bad)} of {n} files (.nc and "
+          f".csv, {nc} .nc in A) match in every variable, coordinate and attribute "
+          f"(global run provenance excluded)")
+    return 0 if not bad else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

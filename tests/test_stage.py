@@ -1,0 +1,79 @@
+"""The stage contract (geardyn.stage): declarations, import-closure code digests, inputs."""
+
+import shutil
+from pathlib import Path
+
+import pytest
+
+from geardyn import stage as st
+from geardyn.config import load_config, schema_leaves
+from geardyn.dynamics.stage import SWEEP_CHUNK, TRAJECTORY
+
+PKG = Path(st.__file__).resolve().parent
+
+
+def _rel(files):
+    return {f.relative_to(PKG).as_posix() for f in files}
+
+
+def test_closure_follows_the_real_imports():
+    dyn = _rel(st.import_closure(["geardyn.dynamics.sweep"]))
+    # sweep.py imports the kernel, the model and io; the model imports geometry; every
+    # parent package an import executes is part of the closure
+    assert {"dynamics/sweep.py", "dynamics/kernel.py", "dynamics/parameters.py", "io.py",
+            "geometry.py", "__init__.py", "dynamics/__init__.py"} <= dyn
+    assert not any(f.startswith(("plotting/", "archive/")) for f in dyn)
+    fig = _rel(st.import_closure(["geardyn.plotting.fig03"]))
+    assert "plotting/fig03.py" in fig and "dynamics/kernel.py" not in fig
+
+
+def test_no_module_imports_back_from_the_cli():
+    for path in PKG.rglob("*.py"):
+        name = "geardyn." + ".".join(path.relative_to(PKG).with_suffix("").parts)
+        name = name.removesuffix(".__init__")
+        if name != "geardyn.cli":
+            assert "geardyn.cli" not in st._imports(name, path), name
+
+
+def test_digest_changes_with_code_in_the_closure_only(tmp_path):
+    pkg = tmp_path / "geardyn"
+    shutil.copytree(PKG, pkg, ignore=shutil.ignore_patterns("__pycache__"))
+    before = SWEEP_CHUNK.code_digest(pkg)
+    (pkg / "plotting" / "fig03.py").write_text((pkg / "plotting" / "fig03.py").read_text()
+                                               + "\n# outside the closure\n")
+    assert SWEEP_CHUNK.code_digest(pkg) == before
+    (pkg / "geometry.py").write_text((pkg / "geometry.py").read_text() + "\n# inside\n")
+    assert SWEEP_CHUNK.code_digest(pkg) != before
+
+
+def test_every_declared_input_is_another_stage_output():
+    stages = st.all_stages()
+    outputs = {k for s in stages for k in s.outputs}
+    # list inputs (all chunks of a sweep, every sweep) are named after the output they list
+    plural = {"chunks": "chunk", "indicators": "indicators", "bifurcation": "bifurcation"}
+    ehl = load_config(None, ["friction.model=ehl", "dynamics.load_sharing=ltca"])
+    sections = {leaf["key"].split(".")[0] for leaf in schema_leaves()}
+    for s in stages:
+        assert set(s.sections) <= sections, s.name
+        for name in s.inputs(ehl):
+            assert plural.get(name, name) in outputs, (s.name, name)
+
+
+@pytest.mark.parametrize("sets, expected", [
+    (["dynamics.mesh_stiffness.source=rectangular", "dynamics.load_sharing=linear"], ()),
+    (["dynamics.mesh_stiffness.source=rectangular", "dynamics.load_sharing=ltca"],
+     ("mesh_stiffness",)),
+    (["dynamics.mesh_stiffness.source=ltca_fourier", "friction.model=ehl"],
+     ("mesh_stiffness", "friction_table")),
+])
+def test_integration_inputs_follow_the_model(sets, expected):
+    assert SWEEP_CHUNK.inputs(load_config(None, sets)) == expected
+    assert TRAJECTORY.inputs(load_config(None, sets)) == expected
+
+
+def test_labels_are_not_part_of_an_integration_config():
+    config = load_config(None, ["sweeps={s: {parameter: omega, start: 1.0, stop: 2.0, "
+                                "points: 4, figure: fig09, panel: b}}"])
+    sliced = SWEEP_CHUNK.config(config, sweep="s")
+    assert "panel" not in sliced["sweeps"]["s"] and "figure" not in sliced["sweeps"]["s"]
+    assert sliced["sweeps"]["s"]["points"] == 4
