@@ -22,6 +22,16 @@ import numpy as np
 from .errors import GeometryError
 
 
+def pinion_angular_speed(pinion_speed_rpm: float) -> float:
+    """ω_s (rad/s) from the pinion speed n_s (r/min)."""
+    return pinion_speed_rpm * 2.0 * math.pi / 60.0
+
+
+def input_torque(power: float, pinion_speed_rpm: float) -> float:
+    """Pinion torque T_s = P / ω_s (N m) for power P (W) at n_s (r/min)."""
+    return power / pinion_angular_speed(pinion_speed_rpm)
+
+
 def involute(alpha: float) -> float:
     """inv α = tan α − α (rad)."""
     return math.tan(alpha) - alpha
@@ -216,7 +226,7 @@ class GearPair:
         if power <= 0.0 or pinion_speed_rpm <= 0.0:
             raise GeometryError(f"operating load: power {power!r} W and pinion speed "
                                 f"{pinion_speed_rpm!r} r/min must both be > 0")
-        torque = power / (pinion_speed_rpm * 2.0 * math.pi / 60.0)
+        torque = input_torque(power, pinion_speed_rpm)
         return torque, torque / self.base_radius_pinion
 
     # ---- circles ------------------------------------------------------------------

@@ -12,7 +12,8 @@ Each statement has a ``kind``:
 
 Regime classes (:data:`CLASSES`) map our codes onto the paper's words; "multi-periodic"
 is read as period ≥ 3, "periodic" as any period 1–32.  Parameter values are in the
-paper's units (Ω: 1, b_h: µm, μ0: 1); ``SI_SCALE`` converts our SI values.
+paper's units, the display units of :data:`geardyn.sweepable.PARAMETERS` (Ω: 1, b_h: µm,
+μ0: 1), which also give the factor from our SI values.
 """
 
 from __future__ import annotations
@@ -21,6 +22,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..sweepable import PARAMETERS
 from .periodicity import MAX_PERIOD
 from .regimes import CHAOTIC, QUASI_PERIODIC, regime_intervals, runs
 
@@ -40,9 +42,6 @@ CLASSES = {
 }
 """Regime class name → predicate on an array of regime codes."""
 
-UNITS = {"omega": "1", "half_backlash": "um", "friction_coefficient": "1"}
-SI_SCALE = {"omega": 1.0, "half_backlash": 1.0e6, "friction_coefficient": 1.0}
-"""Paper unit of each swept parameter and the factor from our SI value to it."""
 
 
 @dataclass(frozen=True)
@@ -131,7 +130,7 @@ def paper_regimes(figure: str | None = None, panel: str | None = None) -> list[d
     """The paper's reported regimes (MODEL §8) as plain rows: figure, panel, case,
     parameter, unit, kind, regime, low, high (None = to the end), statement, source."""
     return [{"figure": s.figure, "panel": s.panel, "case": s.case, "parameter": s.parameter,
-             "unit": UNITS[s.parameter], "kind": s.kind, "regime": s.regime, "low": s.low,
+             "unit": PARAMETERS[s.parameter].ascii_unit, "kind": s.kind, "regime": s.regime, "low": s.low,
              "high": s.high, "statement": s.text, "source": SOURCE}
             for s in paper_statements(figure, panel)]
 
@@ -170,7 +169,7 @@ def compare(statement: Statement, parameter_values_si, codes, *,
     Columns: ours_low/ours_high (paper units), diff_low/diff_high = ours − paper, coverage =
     fraction of our values inside the paper's interval that are in the regime class.
     """
-    scale = SI_SCALE[statement.parameter]
+    scale = PARAMETERS[statement.parameter].display_scale
     v = np.asarray(parameter_values_si, dtype=float) * scale
     c = np.asarray(codes)
     order = np.argsort(v)
@@ -178,7 +177,7 @@ def compare(statement: Statement, parameter_values_si, codes, *,
     lo = statement.low
     hi = statement.high if statement.high is not None else float(v.max())
     row = {"figure": statement.figure, "panel": statement.panel, "case": statement.case,
-           "parameter": statement.parameter, "unit": UNITS[statement.parameter],
+           "parameter": statement.parameter, "unit": PARAMETERS[statement.parameter].ascii_unit,
            "kind": statement.kind, "regime": statement.regime, "paper_statement": statement.text,
            "paper_low": lo, "paper_high": statement.high if statement.high is not None else "",
            "ours_low": "", "ours_high": "", "diff_low": "", "diff_high": "", "coverage": "",

@@ -18,12 +18,13 @@ from typing import Iterable, Sequence
 
 import numpy as np
 
-from .paper_regimes import SI_SCALE, UNITS, coexistence_intervals, comparison_rows
+from ..sweepable import PARAMETERS
+from .paper_regimes import coexistence_intervals, comparison_rows
 from .regimes import intervals_rows
 
 
 def _unit(parameter: str) -> tuple[str, float]:
-    return UNITS.get(parameter, "SI"), SI_SCALE.get(parameter, 1.0)
+    return PARAMETERS[parameter].ascii_unit, PARAMETERS[parameter].display_scale
 
 
 def regimes_rows(ds) -> list[dict]:

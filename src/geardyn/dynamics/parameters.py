@@ -20,7 +20,8 @@ from typing import Mapping
 import numpy as np
 
 from ..errors import ConfigError
-from ..geometry import GearPair
+from ..geometry import GearPair, input_torque
+from ..sweepable import PARAMETERS
 
 STATE_NAMES = ("x_sp", "x_sp_velocity", "y_s", "y_s_velocity", "y_p", "y_p_velocity",
                "x_s", "x_s_velocity", "x_p", "x_p_velocity")
@@ -36,16 +37,6 @@ STATE_LONG_NAMES = (
     "dimensionless gear displacement in the friction direction X_p/b_c",
     "dimensionless gear velocity dX_p/dtau",
 )
-
-# Scalar study parameters that sweeps and cases may set (schema: sweeps.$defs.scalars).
-SCALAR_PARAMETERS = {
-    "omega": ("dimensionless mesh frequency Omega = omega_h/omega_n", "1"),
-    "half_backlash": ("half backlash b_h", "m"),
-    "friction_coefficient": ("Coulomb friction coefficient mu_0", "1"),
-    "mesh_damping_ratio": ("mesh damping ratio zeta", "1"),
-    "ste_amplitude": ("amplitude of the first static transmission error harmonic", "m"),
-}
-
 
 def needs_mesh_stiffness(config: Mapping) -> bool:
     """Whether the model reads the stiffness-stage dataset (``ltca_*`` stiffness or
@@ -186,7 +177,7 @@ class GearModel:
         m_e = m_es * m_ep / (m_es + m_ep)
         omega_n = math.sqrt(k_mean / m_e)
         b_c = dyn["displacement_scale"]
-        torque = op["power"] / (op["pinion_speed"] * 2.0 * math.pi / 60.0)
+        torque = input_torque(op["power"], op["pinion_speed"])
         m_s, m_p = pair.mass_pinion, pair.mass_gear
 
         def support(side: Mapping, axis: str, mass: float) -> SupportGroups:
@@ -253,7 +244,7 @@ class GearModel:
             return replace(self, mesh_damping_ratio=float(value),
                            mesh_damping=c_m / (2.0 * self.equivalent_mass * self.natural_frequency))
         raise ConfigError(f"unknown scalar parameter {name!r}; allowed: "
-                          + ", ".join(SCALAR_PARAMETERS))
+                          + ", ".join(PARAMETERS))
 
     def with_scalars(self, values: Mapping[str, float]) -> "GearModel":
         m = self

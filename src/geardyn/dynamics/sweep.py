@@ -26,7 +26,8 @@ import numpy as np
 import xarray as xr
 
 from . import kernel
-from .parameters import SCALAR_PARAMETERS, STATE_LONG_NAMES, STATE_NAMES, GearModel
+from ..sweepable import PARAMETERS
+from .parameters import STATE_LONG_NAMES, STATE_NAMES, GearModel
 from .simulate import Integrator
 
 DIRECTIONS = ("up", "down")
@@ -148,7 +149,7 @@ def sweep_chunk(config: Mapping, name: str, chunk: int, chunks: int | None = Non
 def _sweep_dataset(base, sweep, name, values, index, directions, poincare, stats, status, lle,
                    final_state):
     param = sweep["parameter"]
-    long_name, units = SCALAR_PARAMETERS[param]
+    long_name, units = PARAMETERS[param].long_name, PARAMETERS[param].unit
     ds = xr.Dataset(
         coords={
             "direction": ("direction", list(directions),

@@ -19,6 +19,7 @@ import math
 
 import numpy as np
 
+from ..stiffness.fourier import evaluate as fourier_series
 from .parameters import GearModel
 
 Q_STIFFNESS, Q_GAMMA, Q_FRICTION, Q_BACKLASH, Q_ERROR_ACCEL = range(5)
@@ -114,6 +115,11 @@ def load_shares(model: GearModel, phi: np.ndarray, cache: dict | None = None) ->
     return np.array([c0, np.where(double, 1.0 - rise, 0.0)])
 
 
+def _unzip(harmonics) -> tuple[tuple, tuple]:
+    """(κ_a), (ψ_a) of (κ_a, ψ_a) pairs."""
+    return tuple(h[0] for h in harmonics), tuple(h[1] for h in harmonics)
+
+
 def stiffness(model: GearModel, phi: np.ndarray, cache: dict | None = None) -> np.ndarray:
     """k̄(φ) = K(φ)/K_m, eq. (31); with the friction-dependent option, the LTCA stiffness
     at μ0 (Fig. 8b), linear in μ between the stage's friction coefficients."""
@@ -125,10 +131,7 @@ def stiffness(model: GearModel, phi: np.ndarray, cache: dict | None = None) -> n
         k_single = 1.0 / (eps1 * r + (1.0 - eps1))
         return np.where(model.pair.in_contact(phi, 1), r * k_single, k_single)
     if model.stiffness_source == "ltca_fourier":
-        out = np.ones_like(phi)
-        for a, (kappa, psi) in enumerate(model.stiffness_harmonics, start=1):
-            out += kappa * np.cos(2.0 * math.pi * a * phi + psi)
-        return out
+        return fourier_series(1.0, *_unzip(model.stiffness_harmonics), phi)
     return segment_interp(model, phi, model.stiffness_table, cache, "stiffness")
 
 
@@ -148,10 +151,7 @@ def _friction_dependent_stiffness(model: GearModel, phi: np.ndarray, cache) -> n
     def variant(k):
         m, scale, harmonics, table = model.stiffness_variants[k]
         if model.stiffness_source == "ltca_fourier":
-            out = np.ones_like(phi)
-            for a, (kappa, psi) in enumerate(harmonics, start=1):
-                out += kappa * np.cos(2.0 * math.pi * a * phi + psi)
-            return scale * out
+            return fourier_series(scale, *_unzip(harmonics), phi)
         return segment_interp(model, phi, table, cache, f"stiffness_mu{m:g}")
 
     lo = variant(i)

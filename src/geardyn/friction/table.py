@@ -24,7 +24,7 @@ import xarray as xr
 from scipy.interpolate import RegularGridInterpolator
 
 from ..errors import ConfigError
-from ..geometry import GearPair
+from ..geometry import GearPair, input_torque, pinion_angular_speed
 from . import hertz
 from .ehl import EHLSettings, solve_line_contact
 from .empirical import benedict_kelley_friction, xu_friction
@@ -35,12 +35,12 @@ from .rheology import Lubricant
 # ---- operating point and kinematics ------------------------------------------------
 def pinion_speed_rad(config: Mapping) -> float:
     """ω_s (rad/s) from ``operating.pinion_speed`` (r/min)."""
-    return config["operating"]["pinion_speed"] * 2.0 * math.pi / 60.0
+    return pinion_angular_speed(config["operating"]["pinion_speed"])
 
 
 def nominal_load_per_width(config: Mapping, gear: GearPair) -> float:
     """Total normal load per face width w = T_s/(r_bs B), T_s = P/ω_s (N/m)."""
-    torque = config["operating"]["power"] / pinion_speed_rad(config)
+    torque = input_torque(config["operating"]["power"], config["operating"]["pinion_speed"])
     return torque / gear.base_radius_pinion / gear.face_width
 
 

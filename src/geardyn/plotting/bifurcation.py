@@ -22,6 +22,7 @@ import xarray as xr
 from matplotlib.lines import Line2D
 from matplotlib.patches import Patch
 
+from ..sweepable import PARAMETERS
 from .common import figure_style, panel_label, save_figure
 
 Y_LABEL = r"$\bar{X}_{sp}$ (–)"
@@ -41,23 +42,12 @@ REGIME_STYLE = {
 }
 
 
-# Swept / fixed parameters of the study (config ``sweeps.*.parameter`` and ``set`` keys):
-# axis label, display unit and factor from the SI value to the display unit.  Values are
-# only rescaled for display (b_h in µm, as in the paper's Figs. 11-12).
-PARAMETER_DISPLAY = {
-    "omega": (r"dimensionless speed $\Omega = \omega_h/\omega_n$", "1", 1.0, "Ω", "{:.2f}"),
-    "half_backlash": (r"half backlash $b_h$", "µm", 1.0e6, "b_h", "{:.0f} µm"),
-    "friction_coefficient": (r"Coulomb friction coefficient $\mu_0$", "1", 1.0, "μ0", "{:.2f}"),
-    "mesh_damping_ratio": (r"mesh damping ratio $\zeta$", "1", 1.0, "ζ", "{:.2f}"),
-}
-
-
 def parameter_axis(ds: xr.Dataset) -> tuple[str, float]:
     """x-axis label and display factor of a sweep dataset (SI value × factor is drawn)."""
     name = ds.attrs.get("parameter")
-    if name in PARAMETER_DISPLAY:
-        label, units, factor = PARAMETER_DISPLAY[name][:3]
-        return axis_label(label, units), factor
+    if name in PARAMETERS:   # values are only rescaled for display (b_h in µm, as the paper)
+        p = PARAMETERS[name]
+        return axis_label(p.label, p.display_unit), p.display_scale
     return axis_label(ds.attrs.get("parameter_long_name", name or "parameter"),
                       ds.attrs.get("parameter_units", "1")), 1.0
 
@@ -73,9 +63,8 @@ def fixed_parameters_label(ds: xr.Dataset) -> str:
     for key, value in sweep.get("set", {}).items():
         if key == ds.attrs.get("parameter"):
             continue
-        if key in PARAMETER_DISPLAY:
-            _, _, factor, symbol, fmt = PARAMETER_DISPLAY[key]
-            parts.append(f"{symbol} = {fmt.format(value * factor)}")
+        if key in PARAMETERS:
+            parts.append(f"{PARAMETERS[key].symbol} = {PARAMETERS[key].display(value)}")
         else:
             parts.append(f"{key} = {value:g}")
     return ", ".join(parts)

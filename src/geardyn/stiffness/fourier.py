@@ -30,9 +30,10 @@ def harmonics(samples, count: int):
 
 def evaluate(mean, amplitude, phase, phi):
     """K(φ) (N/m) from eq. (31): mean K_m (N/m), amplitudes κ_a (1) and phases ψ_a (rad)
-    for a = 1..l, at mesh phases φ (1)."""
+    for a = 1..l, at mesh phases φ (1); ``mean = 1`` gives k̄(φ) = K(φ)/K_m.  The one
+    evaluation of the series (the dynamics' phase tables use it too)."""
     phi = np.asarray(phi, dtype=float)
-    a = np.arange(1, len(amplitude) + 1)
-    terms = np.asarray(amplitude)[:, None] * np.cos(
-        2.0 * np.pi * a[:, None] * phi.reshape(1, -1) + np.asarray(phase)[:, None])
-    return (float(mean) * (1.0 + terms.sum(axis=0))).reshape(phi.shape)
+    out = np.ones_like(phi)
+    for a, (kappa, psi) in enumerate(zip(amplitude, phase), start=1):
+        out += kappa * np.cos(2.0 * np.pi * a * phi + psi)
+    return float(mean) * out
