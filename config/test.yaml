@@ -1,5 +1,5 @@
 # The same study as config.yaml, tiny, for CI: 12 values per panel, 2 chunks, short records.
-# Every key, its unit and default: workflow/schemas/*.schema.yaml and config/README.md.
+# Every key, its unit and default: src/geardyn/schemas/*.schema.yaml and config/README.md.
 run: test
 
 solver:

@@ -54,7 +54,7 @@ S = "sweeps.bad_test"
 SUP = "dynamics.supports"
 # (id, changes, fragments that must all appear in the message).  The fragments name the
 # key (dotted path), the offending value as written, and what is allowed; the allowed
-# ranges come from workflow/schemas/*.schema.yaml and geardyn.geometry.GearPair.check.
+# ranges come from src/geardyn/schemas/*.schema.yaml and geardyn.geometry.GearPair.check.
 CASES = [
     # -- non-positive stiffness, masses (density), damping ---------------------------------
     ("youngs_modulus_zero", {"material.youngs_modulus": 0.0},

@@ -3,7 +3,7 @@
 One validator serves both the Snakemake workflow (the ``Snakefile`` calls
 :func:`validate_config` before any rule is scheduled) and the ``geardyn`` CLI, so a
 configuration that one accepts the other accepts too.  The schema lives in
-``workflow/schemas/`` (one file per section, joined by ``$ref``) and is exposed to the
+``src/geardyn/schemas/`` (one file per section, joined by ``$ref``) and is exposed to the
 package as ``geardyn/schemas``.
 
 Why not ``snakemake.utils.validate`` alone: it raises on the first error with
@@ -291,7 +291,7 @@ def schema_leaves(schema_directory: Path | None = None) -> list[dict]:
 def keys_markdown() -> str:
     """config/README.md: every key with its type, unit, default and description."""
     lines = ["# Configuration keys", "",
-             "Generated from `workflow/schemas/*.schema.yaml` by `geardyn config --keys`; "
+             "Generated from `src/geardyn/schemas/*.schema.yaml` by `geardyn config --keys`; "
              "`tests/test_config_schema.py` checks it is current. SI units unless the unit "
              "says otherwise; `1` = dimensionless. `*` = a name you choose (a sweep or case); "
              "`[]` = each item of a list. `config/config.yaml` is the paper study, "

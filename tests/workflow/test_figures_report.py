@@ -55,7 +55,7 @@ FIGURES = {
 BIFURCATION = ("fig09", "fig11", "fig13")  # three stacked panels (a)-(c)
 PANELS = ("fig10", "fig12", "fig14")        # one row per case
 
-DPI = 300  # figures.dpi default (workflow/schemas/figures.schema.yaml), config/test.yaml keeps it
+DPI = 300  # figures.dpi default (src/geardyn/schemas/figures.schema.yaml), config/test.yaml keeps it
 # Grey levels in [0, 1]: a blank (uniform) page has variance 0; one line of 8 pt text on a
 # 7 x 7.5 in page at 300 dpi measures 1.1e-3.  The figures of the test run measure
 # 0.015-0.047 (an empty 3-axes frame with labels 0.012), so 5e-3 is well below any real

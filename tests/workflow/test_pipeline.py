@@ -69,6 +69,15 @@ def test_dry_run_builds_the_dag(configfile):
     assert FIGURES <= set(jobs)
 
 
+def test_targets_before_configfile_are_kept():
+    """The documented order (README): targets first, then --configfile."""
+    proc = subprocess.run([str(BIN / "snakemake"), "-n", "archive", "--cores", "1",
+                           "--configfile", "config/test.yaml", "--config", "run=dryrun_check"],
+                          cwd=REPO, capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    assert _jobs(proc.stdout + proc.stderr).get("archive") == 1
+
+
 def test_end_to_end_products_exist(reference_run):
     for fig in FIGURES:
         assert list((reference_run / "figures").glob(f"{fig}_*.png")), fig
