@@ -1,4 +1,4 @@
-"""Benchmarks of the dynamics kernel (issue 3). Prints a table, appends to
+"""Benchmarks of the dynamics kernel. Prints a table, appends to
 benchmarks/results/dynamics.json. Run: .venv/bin/python benchmarks/bench_dynamics.py [--quick]
 
 Measures, in one run on this machine:

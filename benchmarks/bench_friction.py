@@ -1,4 +1,4 @@
-"""Benchmark of the friction stage (geardyn.friction, MODEL §4).
+"""Benchmark of the friction stage (geardyn.friction, docs/model.md#friction).
 
 * one converged EHL solve at the default resolution (cold start from Hertz) at the
   paper's operating point (w = 1.5e5 N/m, R = 9.23 mm, u_sp = 2 m/s) and at the corners
@@ -10,7 +10,7 @@
 
 Prints a table and appends the results to benchmarks/results/friction.{json,md}
 (one JSON object per line).  The machine is shared: the numbers are upper bounds.
-Targets (issue 5): one solve <= 50 ms; the default table (>= 1000 points) <= 60 s on 2 cores.
+Targets: one solve <= 50 ms; the default table (>= 1000 points) <= 60 s on 2 cores.
 """
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""Benchmark of the mesh-stiffness stage (geardyn.stiffness, MODEL §3).
+"""Benchmark of the mesh-stiffness stage (geardyn.stiffness, docs/model.md#mesh-stiffness).
 
 Times the whole stage (``compute_mesh_stiffness``: LTCA at 3 fit loads + the operating
 load for μ = 0, 0.05, 0.09, Ishikawa, ISO, Fourier) for the default gear, at the default

@@ -1,4 +1,4 @@
-"""Fractal (W–M) backlash, paper eq. (6) / MODEL §5: spectrum, means, closed forms, limits,
+"""Fractal (W–M) backlash, paper eq. (6) / docs/model.md#fractal-backlash: spectrum, means, closed forms, limits,
 config rules, stage dataset, Table 1, Fig. 3 and the CLI."""
 
 from __future__ import annotations
@@ -154,7 +154,7 @@ def test_fractal_backlash_interface(config):
     ("dimensions", [1.1, 2.0]), ("gamma", 1.0), ("gamma", 0.5), ("scale", 0.0),
 ])
 def test_schema_rejects(key, value):
-    """Schema bounds: 1 < D < 2, γ > 1, G > 0 (MODEL §5)."""
+    """Schema bounds: 1 < D < 2, γ > 1, G > 0 (docs/model.md#fractal-backlash)."""
     with pytest.raises(ConfigError, match=f"backlash.fractal.{key}"):
         validate_config({"backlash": {"fractal": {key: value}}})
 

@@ -1,5 +1,5 @@
 """Bad configurations fail before any job runs, with a message naming the key, the value
-and what is allowed (issue 10).
+and what is allowed.
 
 The table goes through :func:`geardyn.config.validate_config`, the function the
 Snakefile calls before scheduling; three cases also go through ``snakemake -n`` in a

@@ -1,4 +1,4 @@
-"""Involute pair geometry (MODEL §1): hand formulas, mesh phases, feasibility errors."""
+"""Involute pair geometry (docs/model.md#geometry): hand formulas, mesh phases, feasibility errors."""
 
 import math
 
@@ -16,7 +16,7 @@ def pair():
 
 
 def test_default_radii_and_contact_ratio(pair):
-    # Textbook formulas for m = 3 mm, z = 30/45, α = 20°, h_a* = 1, h_f* = 1.25 (MODEL §1).
+    # Textbook formulas for m = 3 mm, z = 30/45, α = 20°, h_a* = 1, h_f* = 1.25 (docs/model.md#geometry).
     m, a = 3e-3, math.radians(20.0)
     assert pair.base_radius_pinion == pytest.approx(45e-3 * math.cos(a), rel=1e-12)
     assert pair.tip_radius_gear == pytest.approx(67.5e-3 + m, rel=1e-12)
@@ -51,7 +51,7 @@ def test_mesh_phase_functions(pair):
     ls, lp = pair.friction_arms(phi, 0)
     assert np.allclose(ls + lp, pair.xy, rtol=0, atol=1e-15)        # eq. (8): L_s + L_p = XY
     assert np.allclose(ls[0], pair.xa, rtol=1e-14)                  # entry at A
-    # pair 1 leaves at φ = ε − 1 (MODEL §1)
+    # pair 1 leaves at φ = ε − 1 (docs/model.md#geometry)
     eps1 = pair.contact_ratio - 1.0
     assert pair.in_contact(eps1 - 1e-9, 1) and not pair.in_contact(eps1 + 1e-9, 1)
     # λ flips at the pitch point XP

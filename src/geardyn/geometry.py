@@ -1,4 +1,4 @@
-"""Involute spur-gear pair: radii, line of action, contact ratio, friction arms (MODEL §1-§2).
+"""Involute spur-gear pair: radii, line of action, contact ratio, friction arms (docs/model.md#geometry, #kinematics).
 
 Conventions (paper eq. (7)-(10), Fig. 4): X and Y are the base-circle tangent points of
 the line of action on the pinion (s) and gear (p) side, A the start and D the end of
@@ -49,7 +49,7 @@ def _inverse_involute(value: float) -> float:
 
 @dataclass(frozen=True)
 class ToothGeometry:
-    """One gear's tooth in its own frame (MODEL §1; used by the stiffness models).
+    """One gear's tooth in its own frame (docs/model.md#geometry; used by the stiffness models).
 
     The tooth centre line is the x axis through the gear centre.  A point of the
     involute flank with pressure angle α_r lies at radius r = r_b / cos α_r and polar

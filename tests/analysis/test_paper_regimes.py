@@ -1,4 +1,4 @@
-"""The paper's reported intervals (MODEL §8) and the comparison rows."""
+"""The paper's reported intervals (docs/model.md#paper-results) and the comparison rows."""
 
 import numpy as np
 import pytest
@@ -9,7 +9,7 @@ from geardyn.analysis.paper_regimes import (PAPER_STATEMENTS, coexistence_interv
 
 
 def test_every_figure_panel_is_encoded():
-    # MODEL §8 lists panels a–c of Figs. 9, 11, 13.
+    # docs/model.md#paper-results lists panels a–c of Figs. 9, 11, 13.
     keys = {(s.figure, s.panel) for s in PAPER_STATEMENTS}
     assert keys == {(f, p) for f in ("fig09", "fig11", "fig13") for p in "abc"}
     chaos9a = [s for s in paper_statements("fig09", "a") if s.regime == "chaos"][0]

@@ -1,4 +1,4 @@
-"""Energy balance of eq. (37) over one mesh period (MODEL §6).
+"""Energy balance of eq. (37) over one mesh period (docs/model.md#dynamics).
 
 With constant stiffness the energy
   E = ½X′² + Σ_i ½v_i²/r_i + ½ f(δ, b_h)² + Σ_i (k̄_i/r_i) ½ f(q_i, b_i)²

@@ -99,7 +99,7 @@ def test_crossing_location_restores_fourth_order(model):
     order_loc = math.log2(e[(128, True)] / e[(256, True)])
     order_plain = math.log2(e[(128, False)] / e[(256, False)])
     assert order_loc > 3.5          # fourth order (observed ≈ 3.9)
-    assert order_plain < 2.5        # the kink straddled: first/second order (MODEL §7)
+    assert order_plain < 2.5        # the kink straddled: first/second order (docs/model.md#analysis)
     assert e[(256, True)] < 1e-2 * e[(256, False)]
 
 

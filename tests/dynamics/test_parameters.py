@@ -1,4 +1,4 @@
-"""SI → dimensionless groups (eq. (37)) against hand calculation from MODEL §6."""
+"""SI → dimensionless groups (eq. (37)) against hand calculation from docs/model.md#dynamics."""
 import math
 
 import numpy as np
@@ -10,7 +10,7 @@ from geardyn.dynamics.tables import build_tables, friction_terms, load_shares, s
 
 def test_groups_match_hand_calculation(model):
     pair = model.pair
-    # discs of the pitch diameter with a 0.3 bore (MODEL §6: solid ~1.50 kg, bore -9 %)
+    # discs of the pitch diameter with a 0.3 bore (docs/model.md#dynamics: solid ~1.50 kg, bore -9 %)
     r = 0.045
     m_s = 7850 * math.pi * r ** 2 * (1 - 0.09) * 0.03
     assert pair.mass_pinion == pytest.approx(m_s, rel=1e-12)
@@ -27,7 +27,7 @@ def test_groups_match_hand_calculation(model):
     torque = 1.0e5 / (5000 * 2 * math.pi / 60)       # 100 kW at 5000 r/min
     f_m = torque / (r * math.cos(math.radians(20)) * 6.0e8 * 1.0e-6)
     assert model.static_force == pytest.approx(f_m, rel=1e-12)
-    # MODEL §6: F_m ≈ 4.5 kN  →  F̄_m = F_m / (K_m b_c)
+    # docs/model.md#dynamics: F_m ≈ 4.5 kN  →  F̄_m = F_m / (K_m b_c)
     assert torque / (r * math.cos(math.radians(20))) == pytest.approx(4.5e3, rel=0.01)
     assert model.mass_ratio_pinion == pytest.approx(m_e / m_s, rel=1e-12)
     assert model.support_pinion_y.stiffness == pytest.approx(5e8 / (m_s * omega_n ** 2), rel=1e-12)
@@ -65,7 +65,7 @@ def test_load_shares_sum_to_one_and_switch_at_contact_ratio(model):
 
 
 def test_friction_opposes_sliding(model):
-    """Friction only dissipates: λ_j u_e,j ≥ 0 for every pair in contact (MODEL §6: the
+    """Friction only dissipates: λ_j u_e,j ≥ 0 for every pair in contact (docs/model.md#dynamics: the
     friction power −Σ c_j μ0 λ_j u_e,j F_N is ≤ 0 whenever F_N ≥ 0)."""
     pair = model.pair
     phi = np.linspace(0, 1, 2001, endpoint=False)
@@ -75,7 +75,7 @@ def test_friction_opposes_sliding(model):
         inside = pair.in_contact(phi, j)
         lam = pair.direction(phi, j)
         assert np.all(lam[inside] * (us - up)[inside] >= -1e-12)
-    # and the torsional friction term Γ is ≈ ±3 % of the mesh force at μ0 = 0.09 (MODEL §6)
+    # and the torsional friction term Γ is ≈ ±3 % of the mesh force at μ0 = 0.09 (docs/model.md#dynamics)
     gamma, s = friction_terms(model.with_scalar("friction_coefficient", 0.09), phi)
     assert 0.01 < np.max(np.abs(gamma)) < 0.08
 

@@ -41,7 +41,7 @@ def test_chunked_sweep_matches_unchunked_on_periodic_branch():
 
 
 def test_speed_sweep_shape():
-    """MODEL §6: with ē_1 = 5 µm the speed sweep goes 1P → ... → chaos → ... → 1P."""
+    """docs/model.md#dynamics: with ē_1 = 5 µm the speed sweep goes 1P → ... → chaos → ... → 1P."""
     cfg = load_config(overrides=[
         "sweeps.s.parameter=omega", "sweeps.s.start=1.0", "sweeps.s.stop=3.2",
         "sweeps.s.points=12", "sweeps.s.directions=[up]", "solver.transient_periods=300",

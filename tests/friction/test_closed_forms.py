@@ -52,7 +52,7 @@ def test_elastic_kernel_gives_flat_film_under_hertz_pressure():
 
 
 def test_xu_hand_computed_point():
-    # By hand from MODEL §4 with P_h = 0.76 GPa, S_r = 0.5, u = 2 m/s, ν0 = 27 cP, R = 9.23 mm:
+    # By hand from docs/model.md#friction with P_h = 0.76 GPa, S_r = 0.5, u = 2 m/s, ν0 = 27 cP, R = 9.23 mm:
     # f = −8.916465 − 0.354068·0.5·0.76·log10 27 + 2.812084 e^(−0.5·0.76·log10 27) + 0.620305
     lg = math.log10(27.0)
     f = -8.916465 - 0.354068 * 0.5 * 0.76 * lg + 2.812084 * math.exp(-0.5 * 0.76 * lg) + 0.620305
@@ -65,7 +65,7 @@ def test_xu_hand_computed_point():
 
 
 def test_benedict_kelley_hand_computed_point():
-    # μ = 0.0127 log10(29.66 · 150 N/mm / (0.027 · 1 · 4²)) = 0.0127 · 4.0125 (MODEL §4 reading)
+    # μ = 0.0127 log10(29.66 · 150 N/mm / (0.027 · 1 · 4²)) = 0.0127 · 4.0125 (docs/model.md#friction reading)
     expected = 0.0127 * math.log10(29.66 * 150.0 / (0.027 * 1.0 * 16.0))
     assert benedict_kelley_friction(1.5e5, 1.0, 4.0, 0.027) == pytest.approx(expected, rel=1e-12)
     assert np.isnan(benedict_kelley_friction(1.5e5, 0.0, 4.0, 0.027))   # outside its range

@@ -69,7 +69,7 @@ def test_grid_convergence_at_the_paper_operating_point():
                               EHLSettings(nodes=2 * d.nodes - 1, max_nodes=2 * d.max_nodes,
                                           inlet_cells=2 * d.inlet_cells))
     assert fine.x.size >= 2 * coarse.x.size - 1
-    # issue 5: h_c changes < 1 % from the default grid to twice as many nodes
+    # h_c changes < 1 % from the default grid to twice as many nodes
     assert abs(fine.h_central / coarse.h_central - 1.0) < 0.01
     assert abs(fine.friction_coefficient(0.5) / coarse.friction_coefficient(0.5) - 1) < 0.01
 
@@ -77,7 +77,7 @@ def test_grid_convergence_at_the_paper_operating_point():
 @pytest.mark.parametrize("ph", [0.1e9, 2.5e9])
 @pytest.mark.parametrize("u", [0.1, 30.0])
 def test_converges_over_the_required_range(ph, u):
-    # issue 5: Hertz pressures 0.1-2.5 GPa, entrainment 0.1-30 m/s, |S_r| up to 2
+    # Hertz pressures 0.1-2.5 GPa, entrainment 0.1-30 m/s, |S_r| up to 2
     w = hertz.load_for_pressure(ph, R_PITCH, E_RED)
     sol = solve_line_contact(w, R_PITCH, u, Lubricant(), E_RED)
     mu = sol.friction_coefficient(np.array([0.0, 1.0, 2.0]))

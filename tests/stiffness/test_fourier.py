@@ -1,4 +1,4 @@
-"""Fourier series (31) of K(φ) (MODEL §3.7)."""
+"""Fourier series (31) of K(φ) (docs/model.md#mesh-stiffness)."""
 
 import numpy as np
 import pytest

@@ -1,4 +1,4 @@
-"""Ishikawa method (MODEL §3.5) against its closed forms."""
+"""Ishikawa method (docs/model.md#mesh-stiffness) against its closed forms."""
 
 import math
 

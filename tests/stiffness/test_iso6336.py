@@ -1,4 +1,4 @@
-"""ISO 6336-1 stiffness values against hand computation (MODEL §3.6)."""
+"""ISO 6336-1 stiffness values against hand computation (docs/model.md#mesh-stiffness)."""
 
 import math
 

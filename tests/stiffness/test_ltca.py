@@ -1,4 +1,4 @@
-"""LTCA load sharing and the paper's fit (29)-(30) (MODEL §3.2-§3.3)."""
+"""LTCA load sharing and the paper's fit (29)-(30) (docs/model.md#mesh-stiffness)."""
 
 import numpy as np
 import pytest
@@ -28,7 +28,7 @@ def test_load_shares_sum_to_one_and_switch_where_geometry_says():
     assert np.all(share[~pos.in_contact] == 0.0)                   # no load out of contact
     assert np.all(share >= 0.0)
     loaded = (share > 0).sum(axis=0)
-    # two pairs exactly for φ ≤ ε − 1, one pair after (geometry, MODEL §1)
+    # two pairs exactly for φ ≤ ε − 1, one pair after (geometry, docs/model.md#geometry)
     assert np.array_equal(loaded == 2, pos.phase <= pair.contact_ratio - 1.0)
     # compatibility: in double contact both pairs have the same deflection Z
     d = q[:, 0, :] * sol.pair_loads + law.approach(sol.pair_loads)

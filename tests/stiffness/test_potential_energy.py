@@ -1,4 +1,4 @@
-"""Potential-energy tooth compliance and contact laws (MODEL §3.1)."""
+"""Potential-energy tooth compliance and contact laws (docs/model.md#mesh-stiffness)."""
 
 import math
 
@@ -89,7 +89,7 @@ def test_single_pair_stiffness_order_of_magnitude(pair):
 def test_contact_laws():
     e, nu, b = 2.06e11, 0.3, 0.03
     lin = ContactLaw("hertz_linear", youngs_modulus=e, poisson_ratio=nu, length=b)
-    # k_h = π E B / (4 (1 − ν²)) (MODEL §3.1)
+    # k_h = π E B / (4 (1 − ν²)) (docs/model.md#mesh-stiffness)
     assert 1.0 / lin.derivative(1.0) == pytest.approx(math.pi * e * b / (4 * (1 - nu ** 2)), rel=1e-12)
     pal = ContactLaw("palmov", youngs_modulus=e, poisson_ratio=nu, length=b)
     f = 4500.0

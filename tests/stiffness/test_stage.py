@@ -1,4 +1,4 @@
-"""The stiffness stage dataset, friction effect, ISO comparison and CLI (MODEL §3)."""
+"""The stiffness stage dataset, friction effect, ISO comparison and CLI (docs/model.md#mesh-stiffness)."""
 
 import json
 import math

@@ -1,4 +1,4 @@
-"""Session-shared workflow runs for tests/workflow (issue 10).
+"""Session-shared workflow runs for tests/workflow.
 
 Every run happens in ONE temporary copy of the repository (tracked plus untracked,
 not-ignored files of the working tree; never ``results/`` of the main tree), under

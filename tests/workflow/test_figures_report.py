@@ -1,4 +1,4 @@
-"""Figures and the Snakemake report of config/test.yaml (issue 8).
+"""Figures and the Snakemake report of config/test.yaml.
 
 All checks use the session's reference run (``reference_run`` in conftest.py: ``snakemake
 all archive`` of config/test.yaml in a temporary repository copy); beyond it, this module

@@ -1,4 +1,4 @@
-"""The pipeline backbone (issue 2): lint, dry runs, end-to-end run, rerun granularity.
+"""The pipeline backbone: lint, dry runs, end-to-end run, rerun granularity.
 
 Rerun granularity is proven on the shared reference run (``reference_run``: everything of
 config/test.yaml already built in a temporary repository copy): each test writes an

@@ -1,4 +1,4 @@
-"""Reliability of the pipeline (issue 10): archive + verify-archive, CF compliance of the
+"""Reliability of the pipeline: archive + verify-archive, CF compliance of the
 real datasets, interruption (SIGKILL) and resume, determinism across runs and cores.
 
 The workflow runs are shared through the session fixtures of ``conftest.py``; they run

@@ -1,4 +1,4 @@
-"""The workflow on a real SLURM cluster (issue 9).
+"""The workflow on a real SLURM cluster.
 
 A single-node cluster (munged, slurmctld, slurmd from the Debian packages; no accounting
 database) is started by ``scripts/slurm-cluster.sh`` in a private temp directory and the

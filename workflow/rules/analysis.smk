@@ -1,4 +1,4 @@
-# Analysis stage (MODEL §7-§8): regime intervals per sweep and the comparison with the paper.
+# Analysis stage (docs/model.md#analysis, #paper-results): regime intervals per sweep and the comparison with the paper.
 
 
 rule regimes:

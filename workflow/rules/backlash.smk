@@ -1,4 +1,4 @@
-# Fractal backlash stage (MODEL §5, paper eq. (6), Fig. 3, Table 1). See docs/backlash.md.
+# Fractal backlash stage (docs/model.md#fractal-backlash, paper eq. (6), Fig. 3, Table 1). See docs/backlash.md.
 
 
 rule fractal_backlash:

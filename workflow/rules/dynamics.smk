@@ -1,4 +1,4 @@
-# Dynamics stage (MODEL §6-§7): chunked sweeps with continuation, assembly, trajectories.
+# Dynamics stage (docs/model.md#dynamics, #analysis): chunked sweeps with continuation, assembly, trajectories.
 # Params, inputs and code digests come from the stage declarations (geardyn.dynamics.stage,
 # geardyn.analysis.stage) through common.smk; a sweep's figure labels are not params here.
 

@@ -1,4 +1,4 @@
-# Friction stage (MODEL §4, docs/friction.md): EHL line contact + Xu + Benedict–Kelley table, Fig. 6.
+# Friction stage (docs/model.md#friction, docs/friction.md): EHL line contact + Xu + Benedict–Kelley table, Fig. 6.
 
 
 rule friction_table:

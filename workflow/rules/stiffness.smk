@@ -1,4 +1,4 @@
-# Mesh-stiffness stage (MODEL §3, docs/stiffness.md): LTCA + fit (29)-(31), Ishikawa, ISO 6336-1.
+# Mesh-stiffness stage (docs/model.md#mesh-stiffness, docs/stiffness.md): LTCA + fit (29)-(31), Ishikawa, ISO 6336-1.
 
 
 rule mesh_stiffness:

@@ -147,7 +147,7 @@ def analyse_poincare(points, *, lle: float = float("nan"), observable: int = 0,
 
 
 COUPLED_STATES = ("x_sp", "x_sp_velocity", "y_s", "y_s_velocity", "y_p", "y_p_velocity")
-"""The states that feed the mesh deflection δ (MODEL §6): X_s, X_p are driven by friction
+"""The states that feed the mesh deflection δ (docs/model.md#dynamics): X_s, X_p are driven by friction
 only and never feed back, so their own (neutral inside the support clearance) directions
 are left out of the period test and should be left out of the Lyapunov exponent."""
 
@@ -211,7 +211,7 @@ def sweep_indicators(ds, *, lle=None, states=COUPLED_STATES, observable: str = "
         ``lle`` variable if present, else not computed (NaN).
     states : state names used for the period test (default the coupled δ-subsystem;
         all states if the dataset has no such names).
-    observable : state name of the 0–1 test observable (default ``x_sp``, MODEL §7); it
+    observable : state name of the 0–1 test observable (default ``x_sp``, docs/model.md#analysis); it
         must be among ``states``; the first state if the dataset has no state names.
     """
     poincare = ds["poincare"]

@@ -12,7 +12,7 @@ advances the state ``x`` over one renormalisation interval T *and* the tangent v
 is that of the computed map).  ``v`` is a 1-D vector for :func:`largest_lyapunov` and an
 (n_states, m) matrix of m vectors for :func:`lyapunov_spectrum`.
 
-* Largest exponent (MODEL §7):  λ1 = (1 / (K T)) Σ_k ln ‖v_k‖, with v renormalised to 1
+* Largest exponent (docs/model.md#analysis):  λ1 = (1 / (K T)) Σ_k ln ‖v_k‖, with v renormalised to 1
   after every interval.
 * Spectrum: V_k = Q_k R_k (QR), λ_i = (1 / (K T)) Σ_k ln |R_k,ii|, V ← Q.  The sum of all
   n exponents is the time average of the divergence tr J (Liouville), the "sum rule"

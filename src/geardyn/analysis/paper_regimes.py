@@ -1,4 +1,4 @@
-"""The paper's reported regime intervals (MODEL §8 table, from the paper's prose on
+"""The paper's reported regime intervals (docs/model.md#paper-results table, from the paper's prose on
 Figs. 9, 11 and 13: paper.txt lines on "From Figure 9(a)" … "From Figure 13(c)"), encoded
 as data, and their comparison with ours (``tables/regimes_vs_paper.csv``).
 
@@ -127,7 +127,7 @@ def paper_statements(figure: str | None = None, panel: str | None = None) -> lis
 
 
 def paper_regimes(figure: str | None = None, panel: str | None = None) -> list[dict]:
-    """The paper's reported regimes (MODEL §8) as plain rows: figure, panel, case,
+    """The paper's reported regimes (docs/model.md#paper-results) as plain rows: figure, panel, case,
     parameter, unit, kind, regime, low, high (None = to the end), statement, source."""
     return [{"figure": s.figure, "panel": s.panel, "case": s.case, "parameter": s.parameter,
              "unit": PARAMETERS[s.parameter].ascii_unit, "kind": s.kind, "regime": s.regime, "low": s.low,

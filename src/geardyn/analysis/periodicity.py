@@ -1,4 +1,4 @@
-"""Period-n detection from Poincaré points (MODEL §7: "period-n (n ≤ 32) by distinct
+"""Period-n detection from Poincaré points (docs/model.md#analysis: "period-n (n ≤ 32) by distinct
 Poincaré points within a tolerance").
 
 The Poincaré section of the study is the mesh phase φ = 0, sampled once per mesh period
@@ -19,7 +19,7 @@ from __future__ import annotations
 import numpy as np
 
 MAX_PERIOD = 32
-"""Largest period the pipeline labels (MODEL §7: n ≤ 32)."""
+"""Largest period the pipeline labels (docs/model.md#analysis: n ≤ 32)."""
 
 
 def _as_points(points) -> np.ndarray:

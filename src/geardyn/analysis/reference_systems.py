@@ -127,9 +127,9 @@ def logistic_orbit(r: float, x0: float, n: int, n_transient: int = 1000) -> np.n
 
 
 # --- Single-DOF gear pair with backlash (Kahraman & Singh, J. Sound Vib. 142 (1990)
-# 49–75; the reduced form of MODEL §6 without supports):
+# 49–75; the reduced form of docs/model.md#dynamics without supports):
 #     x'' + 2 ζ x' + k(τ) f(x, b) = F_m + F_a Ω² cos(Ω τ),   k(τ) = 1 + κ cos(Ω τ),
-# f the dead zone (MODEL §6 eq. (3)).  The force is continuous in x (only its slope
+# f the dead zone (docs/model.md#dynamics eq. (3)).  The force is continuous in x (only its slope
 # jumps at |x| = b) and the forcing is time-scheduled: the case for which docs/analysis.md
 # argues that the saltation matrix is the identity, checked in the tests by comparing
 # the tangent-vector exponent with a two-trajectory (finite-difference) estimate.

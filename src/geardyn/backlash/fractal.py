@@ -1,7 +1,7 @@
-"""Fractal (Weierstrass–Mandelbrot) backlash over the mesh phase: paper eq. (6), MODEL §5.
+"""Fractal (Weierstrass–Mandelbrot) backlash over the mesh phase: paper eq. (6), docs/model.md#fractal-backlash.
 
 The paper writes the half backlash as a W–M function (its eq. (6), the formula itself is
-lost; MODEL §5 restores the standard form of Majumdar & Bhushan 1990, Berry & Lewis 1980)
+lost; docs/model.md#fractal-backlash restores the standard form of Majumdar & Bhushan 1990, Berry & Lewis 1980)
 
     b_h(φ) = b_h0 + G^(D−1) Σ_{n=n1}^{n_max} cos(2π γ^n φ) / γ^((2−D) n),   1 < D < 2,
 
@@ -10,7 +10,7 @@ with γ = 1.5 and D = 1.1 … 1.9 [P].  What this module adds, and why (docs/bac
 * **Units** [R].  G^(D−1) times a dimensionless sum is a length only in a fixed unit ℓ,
   so the series is evaluated as b_h0 + ℓ (G/ℓ)^(D−1) Σ …  (``length_unit`` ℓ; ℓ = 1 m
   is the formula read literally in SI).  Defaults ℓ = G = 1 µm give fluctuations of a
-  few µm for every D (MODEL §5 asks for that).
+  few µm for every D (docs/model.md#fractal-backlash asks for that).
 * **Periodicity** [R].  φ is the mesh phase in mesh periods.  γ^n is not an integer, so
   cos(2π γ^n φ) is not 1-periodic; each frequency is rounded to the nearest harmonic of
   the repeat period, k_n = round(γ^n N), while the amplitude keeps the W–M law

@@ -1,4 +1,4 @@
-"""The 5-DOF dimensionless bending–torsional gear model (MODEL §6, eq. (32)–(37)).
+"""The 5-DOF dimensionless bending–torsional gear model (docs/model.md#dynamics, eq. (32)–(37)).
 
 Modules:
 

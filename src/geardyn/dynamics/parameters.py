@@ -1,6 +1,6 @@
-"""SI configuration → the dimensionless model of eq. (35)–(37) (MODEL §6).
+"""SI configuration → the dimensionless model of eq. (35)–(37) (docs/model.md#dynamics).
 
-This module is the one place where SI becomes dimensionless.  Notation (MODEL §6):
+This module is the one place where SI becomes dimensionless.  Notation (docs/model.md#dynamics):
 x_i = r_bi θ_i, m_es = I_s/r_bs², m_ep = I_p/r_bp², m_e = m_es m_ep/(m_es + m_ep),
 ω_n = sqrt(K_m/m_e), τ = ω_n t, displacement scale b_c, Ω = ω_h/ω_n,
 F̄_m = T_s/(r_bs K_m b_c), ζ_m = C_m/(2 m_e ω_n), k̄(φ) = K(φ)/K_m,

@@ -5,7 +5,7 @@ value, so the kernel never evaluates geometry, stiffness or friction laws:
 
 * the grid: ``steps_per_period`` RK4 steps per mesh period whose boundaries contain every
   time-scheduled breakpoint (pair entry/exit at φ = 0 and φ = ε − 1, pitch-point
-  reversal of each pair, MODEL §1, §7); steps are uniform inside each segment;
+  reversal of each pair, docs/model.md#geometry, #analysis); steps are uniform inside each segment;
 * per step, at three nodes (start, midpoint, end; one-sided limits at breakpoints):
   k̄(φ) (eq. (31)), Γ(φ) and S(φ) = Σ c_j μ_j λ_j (friction, eq. (11)–(12), (37)),
   b̄_h(φ) (constant or fractal, eq. (6)) and ē″(τ) (eq. (33)).
@@ -162,7 +162,7 @@ def friction_terms(model: GearModel, phi: np.ndarray,
                    cache: dict | None = None) -> tuple[np.ndarray, np.ndarray]:
     """(Γ(φ), S(φ)) of eq. (37): μ_j λ_j with reversal λ_j (10) and magnitude μ_j = μ0
     (Coulomb, eq. (11)-(12)) or, with ``friction.model: ehl``, the EHL table at each
-    pair's local slide-to-roll ratio, entrainment speed and nominal load (MODEL §4) for the
+    pair's local slide-to-roll ratio, entrainment speed and nominal load (docs/model.md#friction) for the
     pinion speed of this Ω (ω_s = Ω ω_n / Z_s)."""
     pair = model.pair
     shares = load_shares(model, phi, cache)
@@ -180,7 +180,7 @@ def friction_terms(model: GearModel, phi: np.ndarray,
 
 
 def friction_magnitudes(model: GearModel, phi: np.ndarray, shares: np.ndarray) -> np.ndarray:
-    """μ_j(φ) ≥ 0 per pair: μ0 (Coulomb) or the EHL table (MODEL §4)."""
+    """μ_j(φ) ≥ 0 per pair: μ0 (Coulomb) or the EHL table (docs/model.md#friction)."""
     if model.friction_model != "ehl":
         return np.full_like(shares, model.friction_coefficient)
     from ..friction.table import mu_along_path

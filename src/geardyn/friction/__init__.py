@@ -1,4 +1,4 @@
-"""Tooth friction (MODEL §4, paper eq. (9)-(27)).
+"""Tooth friction (docs/model.md#friction, paper eq. (9)-(27)).
 
 * :mod:`.empirical` — Benedict–Kelley, eq. (13), and Xu et al. (2007), eq. (22)-(23);
 * :mod:`.hertz` — Hertz line contact, eq. (24)-(25);

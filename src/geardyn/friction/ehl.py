@@ -1,4 +1,4 @@
-"""Isothermal line-contact EHL: a Newton full-system solver (MODEL §4, paper eq. (14)-(21)).
+"""Isothermal line-contact EHL: a Newton full-system solver (docs/model.md#friction, paper eq. (14)-(21)).
 
 Dimensionless form (Venner & Lubrecht, *Multilevel Methods in Lubrication*, 2000, ch. 8),
 with the Hertz half-width b and pressure p_h of :mod:`geardyn.friction.hertz`:
@@ -41,7 +41,7 @@ The traction (paper eq. (20)-(23)): τ(x) from Ree–Eyring with the Couette she
 |S_r| u_sp / h(x) (with the film-temperature correction of
 :func:`geardyn.friction.rheology.eyring_shear_stress`) over the Hertz zone |x| ≤ b,
 μ = ∫ τ dx / w.  Newtonian Reynolds with Eyring shear for the traction is the "first
-level" of MODEL §4 (the pressure and film do not depend on S_r, so one solve serves every
+level" of docs/model.md#friction (the pressure and film do not depend on S_r, so one solve serves every
 slide-to-roll ratio).  docs/friction.md documents every choice and the verification.
 """
 

@@ -8,7 +8,7 @@ from __future__ import annotations
 import numpy as np
 
 # Xu, Kahraman, Anderson, Maddock (2007), "A model to predict friction losses of hypoid
-# gears", Gear Technology / AGMA 05FTM08, eq. for μ (MODEL §4, paper eq. (22)-(23)).
+# gears", Gear Technology / AGMA 05FTM08, eq. for μ (docs/model.md#friction, paper eq. (22)-(23)).
 # Units of the regression: P_h in GPa, ν0 (absolute viscosity) in cP = mPa s, u_sp in
 # m/s, R in m, surface roughness R_rms in µm.
 XU_COEFFICIENTS = (-8.916465, 1.03303, 1.036077, -0.354068, 2.812084, -0.100601,
@@ -42,7 +42,7 @@ def xu_friction(slide_roll, hertz_pressure, entrainment_speed, viscosity, radius
 
 def benedict_kelley_friction(load_per_width, sliding_speed, rolling_speed, viscosity,
                              roughness_factor: float = 1.0):
-    """Benedict & Kelley (1961) formula in the metric reading of MODEL §4, paper eq. (13).
+    """Benedict & Kelley (1961) formula in the metric reading of docs/model.md#friction, paper eq. (13).
 
     μ = 0.0127 C_R log10[29.66 W_t / (η0 |u_e| u_r²)]
 

@@ -1,4 +1,4 @@
-"""Closed-form film-thickness fits for line contact (MODEL §4), the EHL solver's check.
+"""Closed-form film-thickness fits for line contact (docs/model.md#friction), the EHL solver's check.
 
 * Moes (1992) / Venner (1991) central film thickness with the sum speed u_r = u_s + u_p:
   2U = η0 u_r / (E' R),  M = (w / (E' R)) (2U)^(-1/2),  L = α E' (2U)^(1/4),

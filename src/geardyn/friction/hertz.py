@@ -1,4 +1,4 @@
-"""Hertz line contact of two elastic cylinders (MODEL §4, paper eq. (24)-(25)).
+"""Hertz line contact of two elastic cylinders (docs/model.md#friction, paper eq. (24)-(25)).
 
 Closed forms (Johnson, *Contact Mechanics*, 1985, §4.2; Hamrock, *Fundamentals of Fluid
 Film Lubrication*, ch. 17), with the reduced modulus E' of the EHL literature

@@ -1,4 +1,4 @@
-"""Lubricant rheology: pressure-viscosity, pressure-density, Ree–Eyring shear (MODEL §4).
+"""Lubricant rheology: pressure-viscosity, pressure-density, Ree–Eyring shear (docs/model.md#friction).
 
 * Viscosity (paper eq. (17)-(18)), ``ln(η/η0)`` and its pressure derivative:
   - Roelands (1966): η = η0 exp{(ln η0 + 9.67)[(1 + p/p_r)^z − 1]}, p_r = 1.96e8 Pa;

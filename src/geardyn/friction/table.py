@@ -1,4 +1,4 @@
-"""The friction table and μ along the path of contact (MODEL §2, §4; paper Fig. 6).
+"""The friction table and μ along the path of contact (docs/model.md#kinematics, #friction; paper Fig. 6).
 
 :func:`build_friction_table` solves the EHL problem on a grid of entrainment speeds
 u_sp, loads per unit width w and reduced radii R, evaluates the Eyring traction at every
@@ -9,7 +9,7 @@ operating point and μ_j(φ) per tooth pair along the path at that operating poi
 :func:`mu_along_path` is what the dynamics calls (``friction.model: ehl``): it
 interpolates the table at the local |S_r|, u_sp, w and R of each pair for a pinion speed.
 
-Kinematics (MODEL §2): u_s = ω_s ρ_s, u_p = ω_p ρ_p, u_sp = (u_s + u_p)/2,
+Kinematics (docs/model.md#kinematics): u_s = ω_s ρ_s, u_p = ω_p ρ_p, u_sp = (u_s + u_p)/2,
 S_r = (u_s − u_p)/u_sp (so |S_r| ≤ 2), R = ρ_s ρ_p/(ρ_s + ρ_p).
 """
 
@@ -45,7 +45,7 @@ def nominal_load_per_width(config: Mapping, gear: GearPair) -> float:
 
 
 def path_kinematics(gear: GearPair, pinion_speed: float, phase, pair: int):
-    """(S_r, u_sp (m/s), R (m)) of pair j at mesh phase φ for ω_s (rad/s), MODEL §2."""
+    """(S_r, u_sp (m/s), R (m)) of pair j at mesh phase φ for ω_s (rad/s), docs/model.md#kinematics."""
     us, up = gear.surface_speeds(phase, pair, pinion_speed)
     usp = 0.5 * (us + up)
     with np.errstate(divide="ignore", invalid="ignore"):
@@ -279,7 +279,7 @@ def table_interpolator(table: xr.Dataset, variable: str = "mu_ehl"):
 
 def mu_along_path(table: xr.Dataset, gear: GearPair, pinion_speed: float, phase,
                   load_per_width) -> np.ndarray:
-    """μ_j(φ) ≥ 0 from the EHL table at each pair's |S_r|, u_sp, w and R (MODEL §4).
+    """μ_j(φ) ≥ 0 from the EHL table at each pair's |S_r|, u_sp, w and R (docs/model.md#friction).
 
     Parameters
     ----------

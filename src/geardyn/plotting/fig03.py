@@ -1,4 +1,4 @@
-"""Fig. 3: the fractal (W–M) half backlash b_h(φ) for D = 1.1 … 1.9, eq. (6), MODEL §5.
+"""Fig. 3: the fractal (W–M) half backlash b_h(φ) for D = 1.1 … 1.9, eq. (6), docs/model.md#fractal-backlash.
 
 Reads the stage dataset ``intermediate/fractal_backlash.nc`` (variable ``backlash``,
 dims ``dimension`` × ``phase``); it never recomputes the series.

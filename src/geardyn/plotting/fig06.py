@@ -1,4 +1,4 @@
-"""Fig. 6: friction coefficient against the slide-to-roll ratio (paper Fig. 6, MODEL §4).
+"""Fig. 6: friction coefficient against the slide-to-roll ratio (paper Fig. 6, docs/model.md#friction).
 
 One panel per entrainment speed u_sp (1, 2, 3 m/s by default) at the paper's operating
 point (100 kW, 5000 r/min, Mobil DTE 24): EHL (Newton solver + Ree–Eyring), Xu et al.

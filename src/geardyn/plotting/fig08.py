@@ -1,4 +1,4 @@
-"""Fig. 8: time-varying mesh stiffness (paper Fig. 8, MODEL §3).
+"""Fig. 8: time-varying mesh stiffness (paper Fig. 8, docs/model.md#mesh-stiffness).
 
 (a) LTCA K(φ) at μ = 0 against the Ishikawa method, with the ISO 6336-1 mean c_γα B;
 (b) K(φ) for every friction coefficient of the dataset (μ = 0, 0.05, 0.09 by default).

@@ -1,4 +1,4 @@
-"""Mesh stiffness of the spur pair (MODEL §3; paper eq. (27)-(31), Fig. 8).
+"""Mesh stiffness of the spur pair (docs/model.md#mesh-stiffness; paper eq. (27)-(31), Fig. 8).
 
 Modules by concept: :mod:`.potential_energy` (tooth compliance), :mod:`.contact`
 (contact approach), :mod:`.ltca` (load sharing, fit (29)-(30)), :mod:`.ishikawa`,

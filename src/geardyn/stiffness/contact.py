@@ -1,4 +1,4 @@
-"""Contact approach of two involute teeth (MODEL §3.1, contact term).
+"""Contact approach of two involute teeth (docs/model.md#mesh-stiffness, contact term).
 
 Two laws, both per contact line of length b (the face width or one slice of it):
 
@@ -7,7 +7,7 @@ Two laws, both per contact line of length b (the face width or one slice of it):
   (2011) 810); the exponent 0.9 < 1 makes the approach, and hence the mesh deflection,
   non-linear in load: the contact stiffens as the load grows.
 * ``hertz_linear``: the linear Hertz reference δ_c = 4 (1 − ν²) F / (π E b), i.e.
-  k_h = π E b / (4 (1 − ν²)) (Yang & Lin 1987; MODEL §3.1).
+  k_h = π E b / (4 (1 − ν²)) (Yang & Lin 1987; docs/model.md#mesh-stiffness).
 * ``weber``: Weber's (1949) approach of the two tooth centre lines, position dependent,
   δ_c = 2 F (1 − ν²)/(π E b) [ln(2 h_s/a_H) + ln(2 h_p/a_H) − ν/(1 − ν)], h_i the distance
   from the contact point to tooth i's centre line, a_H = sqrt(8 F R (1 − ν²)/(π E b)) the

@@ -1,4 +1,4 @@
-"""Fourier series of the mesh stiffness, paper eq. (31) (MODEL §3.7).
+"""Fourier series of the mesh stiffness, paper eq. (31) (docs/model.md#mesh-stiffness).
 
     K(φ) = K_m [1 + Σ_{a=1..l} κ_a cos(2π a φ + ψ_a)]
 

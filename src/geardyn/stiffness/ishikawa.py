@@ -1,4 +1,4 @@
-"""Ishikawa's mesh stiffness (Ishikawa 1951, as used by the paper for Fig. 8a; MODEL §3.5).
+"""Ishikawa's mesh stiffness (Ishikawa 1951, as used by the paper for Fig. 8a; docs/model.md#mesh-stiffness).
 
 The tooth is a cantilever on the root circle made of a rectangle of thickness S_f from
 the root circle up to the dangerous section (height h_r), and a trapezoid from there to

@@ -1,11 +1,11 @@
-"""ISO 6336-1:2019 §9 reference values of the tooth stiffness (MODEL §3.6).
+"""ISO 6336-1:2019 §9 reference values of the tooth stiffness (docs/model.md#mesh-stiffness).
 
     q′ = C1 + C2/z_n1 + C3/z_n2 + C4 x1 + C5 x1/z_n1 + C6 x2 + C7 x2/z_n2 + C8 x1² + C9 x2²
          (mm·µm/N, ISO 6336-1 eq. (96), Table 9)
     c′_th = 1 / q′                                        (N/(mm·µm), eq. (95))
     c′ = c′_th C_M C_R C_B cos β  [× (F_t K_A / b / 100)^0.25 if F_t K_A / b < 100 N/mm]
     C_B = [1 + 0.5 (1.2 − h_fP/m_n)] [1 − 0.02 (20° − α_Pn)]
-    c_γα = c′ (0.75 ε_α + 0.25)                           (× 0.9 if ε_α < 1.2, MODEL §3.6)
+    c_γα = c′ (0.75 ε_α + 0.25)                           (× 0.9 if ε_α < 1.2, docs/model.md#mesh-stiffness)
 
 C_M = 0.8 (theoretical correction factor), C_R = 1 (solid gear blanks), β = 0 (spur).
 1 N/(mm·µm) of stiffness per mm of face width is 1e9 N/m per metre of face width, so the
@@ -19,7 +19,7 @@ from dataclasses import dataclass
 
 from ..geometry import GearPair
 
-#: ISO 6336-1 Table 9 (MODEL §3.6): C1..C9 in mm·µm/N.
+#: ISO 6336-1 Table 9 (docs/model.md#mesh-stiffness): C1..C9 in mm·µm/N.
 ISO_C = (0.04723, 0.15551, 0.25791, -0.00635, -0.11654, -0.00193, -0.24188, 0.00529, 0.00182)
 C_M = 0.8
 C_R = 1.0

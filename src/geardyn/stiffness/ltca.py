@@ -1,5 +1,5 @@
 """Loaded tooth contact analysis: load sharing, transmission error, the paper's fit
-(MODEL §3.2-§3.4; paper eq. (27)-(30)).
+(docs/model.md#mesh-stiffness; paper eq. (27)-(30)).
 
 At every mesh position φ the tooth pairs j that the geometry puts inside the path of
 contact AD (:meth:`geardyn.geometry.GearPair.in_contact`) are cut into ``slices`` strips

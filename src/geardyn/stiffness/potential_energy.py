@@ -1,4 +1,4 @@
-"""Tooth compliance by the potential-energy method (MODEL §3.1).
+"""Tooth compliance by the potential-energy method (docs/model.md#mesh-stiffness).
 
 A tooth is a variable-section cantilever along its centre line x, clamped on the root
 circle, loaded at the contact point by the normal force F (along the line of action) and,
@@ -23,7 +23,7 @@ flank between them is taken as straight with the base-circle half thickness
 (Wan et al. 2014; the trochoid fillet is not modelled, the body under the root circle
 is carried by the Sainsot foundation term).
 
-Fillet-foundation compliance after Sainsot, Velex & Duverger (2004), eq. (MODEL §3.1):
+Fillet-foundation compliance after Sainsot, Velex & Duverger (2004), eq. (docs/model.md#mesh-stiffness):
 
     1/k_f = cos² β / (E B) [L* (u_f/S_f)² + M* (u_f/S_f) + P* (1 + Q* tan² β)],
 
@@ -76,7 +76,7 @@ from ..errors import ConfigError
 from ..geometry import ToothGeometry
 
 #: Sainsot, Velex & Duverger (2004) polynomial coefficients A..F for L*, M*, P*, Q*
-#: (copied from MODEL.md §3.1, which quotes the 2004 paper's Table).
+#: (Sainsot, Velex & Duverger 2004, their table of coefficients).
 SAINSOT_COEFFICIENTS = {
     "L": (-5.574e-5, -1.9986e-3, -2.3015e-4, 4.7702e-3, 0.0271, 6.8045),
     "M": (60.111e-5, 28.100e-3, -83.431e-4, -9.9256e-3, 0.1624, 0.9086),

@@ -1,4 +1,4 @@
-"""The mesh-stiffness stage: build ``intermediate/mesh_stiffness.nc`` (MODEL §3).
+"""The mesh-stiffness stage: build ``intermediate/mesh_stiffness.nc`` (docs/model.md#mesh-stiffness).
 
 :func:`compute_mesh_stiffness` runs, for μ = 0 and every friction coefficient of
 ``stiffness.friction_coefficients``, the LTCA at the loads f_i F (f = load_fractions)
