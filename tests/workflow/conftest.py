@@ -131,8 +131,7 @@ def reference_run(workflow_repo, study) -> Path:
 def serial_run(workflow_repo, study, reference_run) -> Path:
     """results/serial: the subset datasets with `--cores 1` (after the reference run, so
     that the two never compete for the two cores)."""
-    if not study.subset("serial"):
-        pytest.skip("config/test.yaml has no sweep or case")
+    assert study.subset("serial"), "config/test.yaml must have a sweep and a case"
     run_snakemake(workflow_repo, *study.subset("serial"), run="serial", cores=1)
     return workflow_repo / "results" / "serial"
 
@@ -160,8 +159,8 @@ def resumed_run(workflow_repo, study, reference_run) -> Interruption:
     """results/killed: the datasets with `--cores 1`, killed (SIGKILL to the whole process
     group: snakemake and its running job) as soon as the first sweep chunk exists while
     others are still missing, then `--unlock` and a rerun with `--rerun-incomplete`."""
-    if study.subset_sweep is None:
-        pytest.skip("config/test.yaml needs a sweep with >= 2 chunks to interrupt one")
+    assert study.subset_sweep is not None, \
+        "config/test.yaml must have a sweep with >= 2 chunks (the interruption test kills one)"
     run = "killed"
     run_dir = workflow_repo / "results" / run
     targets = study.subset(run, cases=False)

@@ -101,8 +101,7 @@ def slurm_env():
 
 
 def _targets(study, run: str) -> list[str]:
-    if not study.sweeps or not study.cases:
-        pytest.skip("config/test.yaml has no sweep or no case yet")
+    assert study.sweeps and study.cases, "config/test.yaml must have a sweep and a case"
     sweep, case = study.sweeps[0], study.cases[0]
     return [f"results/{run}/datasets/bifurcation_{sweep}.nc",
             f"results/{run}/datasets/trajectory_{case}.nc"]
