@@ -151,7 +151,7 @@ CASES = [
     ("friction_negative", {"friction.coefficient": -0.1},
      ["friction.coefficient", "-0.1", ">= 0"]),
     ("figure_dpi_too_low", {"figures.dpi": 10}, ["figures.dpi", "10", ">= 50"]),
-    # -- record extension (docs/analysis.md §4.3) ----------------------------------------------
+    # -- record extension (docs/analysis.md, "Record extension") ----------------------------------------------
     ("extend_record_not_increasing", {"analysis.extend_record": [200, 100]},
      ["analysis.extend_record", "[200, 100]", "strictly increasing"]),
     ("extend_record_not_longer_than_record",

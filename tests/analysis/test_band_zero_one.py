@@ -1,4 +1,4 @@
-"""Band-aware 0–1 test: banded chaos read through its within-band motion (docs/analysis.md §4)."""
+"""Band-aware 0–1 test: banded chaos read through its within-band motion (docs/analysis.md, "The 0–1 test")."""
 
 import numpy as np
 import pytest

@@ -1,5 +1,5 @@
 """Record extension of values whose indicators disagree (geardyn.dynamics.analyse,
-docs/analysis.md §4.3)."""
+docs/analysis.md, "Record extension")."""
 
 import numpy as np
 import pytest
@@ -10,7 +10,7 @@ from geardyn.dynamics.cli import point_payload
 # Ω = 2.4, ζ = 0.07, μ0 = 0.40 (a Fig. 13b value, paper config): two-band, phase-coherent
 # chaos with λ1 ≈ 0.03 per mesh period (stable over 200 … 20 000 periods), whose 0–1 test K
 # converges slowly: K (band residual) = 0.45 / 0.63 / 0.95 at N = 1000 / 3000 / 10 000
-# (docs/analysis.md §4.3).
+# (docs/analysis.md, "Record extension").
 WEAK_CHAOS = ["dynamics.omega=2.4", "dynamics.mesh_damping_ratio=0.07",
               "friction.coefficient=0.40", "solver.transient_periods=500",
               "solver.recorded_periods=200"]

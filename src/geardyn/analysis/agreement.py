@@ -1,4 +1,4 @@
-"""Indicator agreement of existing sweep datasets, recomputed (read-only; docs/analysis.md §4).
+"""Indicator agreement of existing sweep datasets, recomputed (read-only; docs/analysis.md, "The 0–1 test").
 
 ``geardyn agreement results/paper/datasets/bifurcation_*.nc [--observable x_sp]`` recomputes the indicators of each sweep with
 :func:`~geardyn.analysis.indicators.sweep_indicators` (no integration: the Poincaré points
@@ -8,7 +8,7 @@ band-aware one, and the classes of the remaining disagreements.  Nothing is writ
 
 The recomputation sees only the stored record (``solver.recorded_periods``); the column
 ``stored`` is the dataset's own ``indicators_agree``, which for the values listed under
-``extended`` comes from a longer record (``record_periods``, docs/analysis.md §4.3).
+``extended`` comes from a longer record (``record_periods``, docs/analysis.md, "Record extension").
 """
 
 from __future__ import annotations

@@ -117,7 +117,7 @@ def analyse_poincare(points, *, lle: float = float("nan"), observable: int = 0,
     n_distinct : the distinct-point count to report instead of counting (the count is
         O(N²) on a chaotic record; an extended record reports the stored record's count).
 
-    The 0–1 test is band-aware (docs/analysis.md §4.1): when the strict period test fails
+    The 0–1 test is band-aware (docs/analysis.md, "The 0–1 test"): when the strict period test fails
     but the points visit p ≥ 2 disjoint bands cyclically (:func:`band_period`) and there
     are N // p ≥ 30 iterates of the p-th return map, K is that of the within-band motion
     (:func:`band_zero_one_test`, residual method); otherwise the plain K.

@@ -1,9 +1,9 @@
-"""Regime indicators of integrated values, with record extension (docs/analysis.md §4.3).
+"""Regime indicators of integrated values, with record extension (docs/analysis.md, "Record extension").
 
 The indicators (period, λ1, 0–1 K) are finite-sample estimates.  On the recorded periods
 of a sweep (200 at paper resolution) they agree on most values, but weak or phase-coherent
 chaos, slow quasi-periodicity and long transients need longer records: the 0–1 test's K
-converges to 1 only slowly there (measured in docs/analysis.md §4.3: K = 0.45 → 0.95 from
+converges to 1 only slowly there (measured: docs/analysis.md, "Record extension": K = 0.45 → 0.95 from
 1000 to 10 000 points at μ0 = 0.4, ζ = 0.07, while λ1 = 0.03 is stable).  So a value
 whose indicators disagree is continued from its final state (no new transient: the record
 so far is the transient) for the next length of ``analysis.extend_record`` and analysed

@@ -97,7 +97,7 @@ def zero_one_test(series, *, n_c: int = 100, seed: int = 0, n_cut: int | None = 
     series : observable φ(j), one value per Poincaré section (units arbitrary), N ≥ 30;
         GM09 recommend N of order 1000 or more.  With a few hundred values strongly
         chaotic maps still give K ≈ 1, but weak chaos, periods ≳ N/10 and slow
-        quasi-periodicity are misjudged (measured: docs/analysis.md §4).
+        quasi-periodicity are misjudged (measured: docs/analysis.md, "The 0–1 test").
     n_c : number of frequencies c (1); GM09 use 100.
     seed : seed of the c draw (1): the same seed gives the same K.
     n_cut : largest lag (1), default N // 10 (GM09 §3).
@@ -138,7 +138,7 @@ def band_residual(series, bands: int) -> np.ndarray:
 
 def band_zero_one_test(series, bands: int, *, method: str = "residual", n_c: int = 100,
                        seed: int = 0, constant_tol: float = 1.0e-9) -> float:
-    """0–1 test of the within-band motion of p-band chaos (p = ``bands``; docs/analysis.md §4).
+    """0–1 test of the within-band motion of p-band chaos (p = ``bands``; docs/analysis.md, "The 0–1 test").
 
     For a sequence that visits p bands cyclically, φ(k) = s(k mod p) + ψ(k): a p-periodic
     skeleton s (the band centres) plus the motion ψ inside the bands.  The skeleton's
@@ -159,7 +159,7 @@ def band_zero_one_test(series, bands: int, *, method: str = "residual", n_c: int
     0–1 test's own minimum; ValueError otherwise): with fewer, the residual's lags n ≤ N/10
     span less than 3 return-map steps and a slow regular drift inside the bands reads as
     chaos (standard map K = 0.5 next to its period-8 island chain: K = 0.97 at N = 200,
-    0.05 at N = 2000; docs/analysis.md §4.1).  At N = 200 that is p ≤ 6.
+    0.05 at N = 2000; docs/analysis.md, "The 0–1 test").  At N = 200 that is p ≤ 6.
 
     ``bands`` ≤ 1 gives the plain :func:`zero_one_test`.  Other parameters as there.
     """

@@ -52,7 +52,7 @@ default-resources:
 # job; it does not limit how many jobs are queued at once: that is `jobs`). The paper
 # config then submits 43 SLURM jobs: 9 chunk groups of ~1.5-2 min of integration each,
 # 18 groups of 4 chunk analyses (seconds for periodic chunks, up to ~2.5 min for chunks
-# whose records are extended, docs/analysis.md §4.3), 1 trajectory group, 1 assembly group
+# whose records are extended, docs/analysis.md, "Record extension"), 1 trajectory group, 1 assembly group
 # and 14 single jobs (stages, figures, tables).
 # Grouping changes where jobs run, never what they compute: the chunk decomposition is the
 # config's (`sweeps.<name>.chunks`), so results are identical with or without groups.
