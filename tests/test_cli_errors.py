@@ -59,7 +59,7 @@ CASES = [
     (["trajectory", "--config", TEST_CONFIG, "--case", "nosuch", "--out", "{d}/o.nc"],
      ["--case", "nosuch", "allowed"]),
     ([*EHL, "--slide-roll", "-5"], ["--slide-roll", "-5", "-2 <= S_r <= 2"]),
-    ([*EHL[:2], "-1", *EHL[3:]], ["--load-per-width", "-1", "> 0"]),
+    ([*EHL[:2], "-1", *EHL[3:]], ["load_per_width", "-1"]),
     (["describe-dataset", "{d}/missing.nc"], ["missing.nc", "no such file"]),
     (["verify-archive", "{d}"], ["SHA256SUMS"]),
 ]

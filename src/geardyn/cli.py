@@ -55,7 +55,10 @@ def _run_config(args) -> int:
 
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
-    args = parser.parse_args(argv)
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as exc:   # usage error (status 2, one line) or --help/--version
+        return int(exc.code or 0)
     try:
         status = int(args.func(args) or 0)
         sys.stdout.flush()   # a closed pipe surfaces here, not at interpreter exit

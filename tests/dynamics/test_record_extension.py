@@ -1,4 +1,4 @@
-"""Record extension of values whose indicators disagree (geardyn.dynamics.analyse,
+"""Record extension of values whose indicators disagree (geardyn.analysis.record_extension,
 docs/analysis.md, "Record extension")."""
 
 import numpy as np

@@ -9,13 +9,6 @@ from ..stage import (add_command, add_config_arguments, cli_config, positive, pr
 from .stage import STAGE
 
 
-def _positive_float(text: str) -> float:
-    value = float(text)
-    if not value > 0 or value == float("inf"):
-        raise argparse.ArgumentTypeError(f"value {text}: allowed: a finite number > 0")
-    return value
-
-
 def _slide_roll(text: str) -> float:
     value = float(text)
     if not -2.0 <= value <= 2.0:   # |u_s - u_p| <= u_s + u_p for rolling contact
@@ -25,11 +18,11 @@ def _slide_roll(text: str) -> float:
 
 def register(sub) -> None:
     p = add_command(sub, "ehl", "solve one isothermal line-contact EHL point (SI units)")
-    p.add_argument("--load-per-width", type=_positive_float, required=True, metavar="W",
+    p.add_argument("--load-per-width", type=float, required=True, metavar="W",
                    help="normal load per unit face width w (N/m)")
-    p.add_argument("--radius", type=_positive_float, required=True, metavar="R",
+    p.add_argument("--radius", type=float, required=True, metavar="R",
                    help="reduced radius of curvature R (m)")
-    p.add_argument("--u-mean", type=_positive_float, required=True, metavar="U",
+    p.add_argument("--u-mean", type=float, required=True, metavar="U",
                    help="entrainment speed u_sp = (u_s + u_p)/2 (m/s)")
     p.add_argument("--slide-roll", type=_slide_roll, default=0.0, metavar="S",
                    help="slide-to-roll ratio S_r = (u_s - u_p)/u_sp, -2 to 2 (1)")

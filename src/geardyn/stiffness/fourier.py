@@ -34,6 +34,7 @@ def evaluate(mean, amplitude, phase, phi):
     evaluation of the series (the dynamics' phase tables use it too)."""
     phi = np.asarray(phi, dtype=float)
     out = np.ones_like(phi)
-    for a, (kappa, psi) in enumerate(zip(amplitude, phase), start=1):
+    pairs = zip(np.asarray(amplitude, float).tolist(), np.asarray(phase, float).tolist())
+    for a, (kappa, psi) in enumerate(pairs, start=1):
         out += kappa * np.cos(2.0 * np.pi * a * phi + psi)
     return float(mean) * out
