@@ -56,14 +56,15 @@ def stage_output(name, output):
 def stage_inputs(name):
     """Input function: the upstream datasets the stage declares for this config."""
     def inputs(wildcards):
-        return {n: f"{OUT}/" + STAGE_OUTPUTS[n].format(**dict(wildcards.items()))
+        fields = dict(wildcards.items())
+        return {n: f"{OUT}/{STAGE_OUTPUTS[n].format(**fields)}"
                 for n in STAGES[name].inputs(config) if n in STAGE_OUTPUTS}
 
     return inputs
 
 
 def code_digest(*modules):
-    """Digest of a rule that is not a stage (figures): import closure of the modules."""
+    """Digest of the import closure of geardyn modules, for the figure rules (not stages)."""
     return module_digest(*modules, package_dir=PACKAGE_DIR)
 
 
@@ -82,7 +83,7 @@ CASES = config["cases"]
 
 def chunk_files(name, kind="chunk"):
     """Per-chunk files of a sweep: integrations (``chunk``) or their ``indicators``."""
-    return [f"{OUT}/" + STAGE_OUTPUTS[kind].format(sweep=name, chunk=f"{k:03d}")
+    return [f"{OUT}/{STAGE_OUTPUTS[kind].format(sweep=name, chunk=f'{k:03d}')}"
             for k in range(SWEEPS[name]["chunks"])]
 
 
@@ -105,8 +106,8 @@ def figure_files(fig):
 
 # ---- archive ----------------------------------------------------------------------
 def archive_datasets():
-    """The dataset paths of this config that some rule can produce: the stage outputs
-    under intermediate/ and datasets/, one per sweep or case where templated."""
+    """The dataset paths of this config that the workflow can produce (stage outputs
+    under intermediate/ and datasets/, one per sweep or case where templated)."""
     names = []
     for path in STAGE_OUTPUTS.values():
         if not path.startswith(("intermediate/", "datasets/")):
