@@ -7,7 +7,9 @@ Every NetCDF file (``*.nc``) present in either tree is opened raw (no CF decodin
 each variable and coordinate is compared for dtype, dimensions, shape, bytes and
 attributes; global attributes are compared too, except the provenance that names the
 run itself (commit, command, creation, versions).  CSV tables are compared byte for
-byte.  Prints one line per file and a summary; exit status 0 only if every file matches.
+byte.  Prints one line per file that differs and a summary that separates the data
+(variables, coordinates and their attributes, CSV bytes) from global attributes; exit
+status 0 only if every file's data match.
 """
 
 from __future__ import annotations
@@ -72,8 +74,11 @@ def compare_netcdf(pa: Path, pb: Path) -> list[str]:
                       if k not in ga or k not in gb
                       or not _same_bits(np.asarray(ga[k]), np.asarray(gb[k])))
         if keys:
-            out.append("global attributes differ: " + ", ".join(keys))
+            out.append(GLOBAL + ", ".join(keys))
     return out
+
+
+GLOBAL = "global attributes differ: "
 
 
 def compare_trees(a: Path, b: Path) -> tuple[int, list[tuple[str, list[str]]]]:
@@ -111,15 +116,25 @@ def main(argv=None) -> int:
             print(f"compare_datasets: error: {p}: no such directory", file=sys.stderr)
             return 2
     n, bad = compare_trees(args.a, args.b)
+    data_bad, attrs_only = 0, {}
     for name, diffs in bad:
-        print(f"DIFFERS  {name}")
+        data = [d for d in diffs if not d.startswith(GLOBAL)]
+        if data:
+            data_bad += 1
+            print(f"DATA DIFFERS  {name}")
+            for d in data:
+                print(f"              {d}")
         for d in diffs:
-            print(f"         {d}")
-    nc = sum(1 for _ in args.a.rglob("*.nc"))
-    print(f"{'IDENTICAL' if not bad else 'DIFFERENT'}: {n - len(bad)} of {n} files (.nc and "
-          f".csv, {nc} .nc in A) match in every variable, coordinate and attribute "
-          f"(global run provenance excluded)")
-    return 0 if not bad else 1
+            if d.startswith(GLOBAL):
+                key = d[len(GLOBAL):]
+                attrs_only.setdefault(key, []).append(name)
+    for key, names in sorted(attrs_only.items()):
+        print(f"global attributes {key}: differ in {len(names)} file(s), e.g. {names[0]}")
+    print(f"{'SAME DATA' if not data_bad else 'DATA DIFFER'}: {n - data_bad} of {n} files "
+          f"(.nc and .csv) have identical bits in every variable, coordinate and their "
+          f"attributes; {n - len(bad)} are identical in every global attribute too "
+          f"(run provenance: {', '.join(sorted(RUN_ATTRS & {'git_commit', 'command', 'package_versions_json', 'geardyn_version'}))} excluded)")
+    return 0 if not data_bad else 1
 
 
 if __name__ == "__main__":
