@@ -285,3 +285,18 @@ def all_stages() -> list[Stage]:
 
     return [s for p in STAGE_PACKAGES
             for s in importlib.import_module(f"{PACKAGE}.{p}.stage").STAGES]
+
+
+def upstream_datasets(stage: Stage, config: Mapping, given: Mapping[str, Any]) -> dict:
+    """The upstream datasets ``stage`` reads for ``config`` (what Snakemake would pass):
+    each read from ``given[name]`` (a path, one-line error if unreadable) or else built
+    in memory by the stage that declares it as an output (the CLI without Snakemake)."""
+    producers = {k: s for s in all_stages() for k in s.outputs}
+    out = {}
+    for name in stage.inputs(config):
+        if given.get(name):
+            out[name] = open_input(given[name], "--" + name.replace("_", "-"))
+        else:
+            producer = producers[name]
+            out[name] = producer.run(producer.config(config), {}, {})[name]
+    return out

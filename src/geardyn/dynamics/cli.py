@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from ..errors import ConfigError
 from ..stage import (add_command, add_config_arguments, add_input_arguments, cli_config,
-                     non_negative, open_input, positive, print_json)
+                     non_negative, positive, print_json, upstream_datasets)
 from .stage import SWEEP_CHUNK, TRAJECTORY
 
 UPSTREAM = ("mesh_stiffness", "friction_table")
@@ -37,10 +37,9 @@ def register(sub) -> None:
     p.set_defaults(func=run_trajectory)
 
 
-def _inputs(args) -> dict:
-    """The upstream datasets given on the command line, read (one-line errors)."""
-    return {n: open_input(getattr(args, n), "--" + n.replace("_", "-"))
-            for n in UPSTREAM if getattr(args, n, None)}
+def _inputs(args, config) -> dict:
+    """The upstream datasets this config needs: from the command line, else computed."""
+    return upstream_datasets(SWEEP_CHUNK, config, {n: getattr(args, n) for n in UPSTREAM})
 
 
 def _named(config, key: str, name: str, option: str) -> None:
@@ -62,7 +61,7 @@ def run_sweep(args) -> int:
     if args.chunk is not None and args.chunk >= n:
         raise ConfigError(f"--chunk {args.chunk}: allowed: 0 to {n - 1} (--of {n})")
     ks = [args.chunk] if args.chunk is not None else range(n)
-    up = _inputs(args)
+    up = _inputs(args, config)
     chunks, indicators = [], []
     for k in ks:   # as the workflow: sweep_chunk, analyse_chunk per chunk, then assemble
         c = SWEEP_CHUNK.run(SWEEP_CHUNK.config(config, sweep=args.sweep), up, {},
@@ -98,14 +97,14 @@ def point_payload(config, mesh_stiffness=None, friction_table=None) -> dict:
 
 def run_point(args) -> int:
     config = cli_config(args)
-    print_json(point_payload(config, **_inputs(args)))
+    print_json(point_payload(config, **_inputs(args, config)))
     return 0
 
 
 def run_trajectory(args) -> int:
     config = cli_config(args)
     _named(config, "cases", args.case, "--case")
-    TRAJECTORY.run(TRAJECTORY.config(config, case=args.case), _inputs(args),
+    TRAJECTORY.run(TRAJECTORY.config(config, case=args.case), _inputs(args, config),
                    {"trajectory": args.out}, case=args.case)
     print(args.out)
     return 0
