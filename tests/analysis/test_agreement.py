@@ -5,7 +5,7 @@ import pytest
 import xarray as xr
 
 from geardyn.analysis import sweep_indicators
-from geardyn.analysis.agreement import agreement_summary, main
+from geardyn.analysis.agreement import agreement_summary
 from geardyn.analysis.reference_systems import logistic_orbit
 
 STATES = ("x_sp", "x_sp_velocity", "y_s", "y_s_velocity", "y_p", "y_p_velocity")
