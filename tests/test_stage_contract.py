@@ -27,6 +27,12 @@ def test_closure_follows_the_real_imports():
     assert "plotting/fig03.py" in fig and "dynamics/kernel.py" not in fig
 
 
+@pytest.mark.parametrize("name", ["dynamics", "geometry.py", "geardyn.no_such_module"])
+def test_a_path_or_unknown_module_is_refused(name):
+    with pytest.raises(ValueError, match="not a module"):
+        st.import_closure([name])
+
+
 def test_no_module_imports_back_from_the_cli():
     for path in PKG.rglob("*.py"):
         name = "geardyn." + ".".join(path.relative_to(PKG).with_suffix("").parts)

@@ -112,7 +112,12 @@ def import_closure(modules: Iterable[str], package_dir: Path | None = None) -> l
     """Source files of ``modules`` (dotted geardyn names) and of every geardyn module
     they import, directly or not, including the parent packages an import executes."""
     root = Path(package_dir or PACKAGE_DIR)
-    todo, seen, files = list(modules), set(), set()
+    modules = list(modules)
+    for name in modules:   # a path or a typo would digest nothing: refuse it
+        if not (name == PACKAGE or name.startswith(PACKAGE + ".")) or _module_file(name, root) is None:
+            raise ValueError(f"module {name!r}: not a module of {root}; allowed: a dotted "
+                             f"name such as 'geardyn.dynamics.sweep'")
+    todo, seen, files = modules, set(), set()
     while todo:
         name = todo.pop()
         if name in seen:
