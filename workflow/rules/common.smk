@@ -73,7 +73,7 @@ def model_params():
     p["backlash"] = dict(b) if b["model"] != "constant" else {
         "model": b["model"], "half_backlash": b["half_backlash"]}
     f = config["friction"]
-    p["friction"] = {"model": f["model"], "coefficient": f["coefficient"]}
+    p["friction"] = {k: f[k] for k in ("model", "coefficient", "sliding", "sliding_velocity_scale")}
     return p
 
 

@@ -26,3 +26,4 @@ properties:
   cases: {$ref: cases.schema.yaml, default: {}}
   analysis: {$ref: analysis.schema.yaml, default: {}}
   figures: {$ref: figures.schema.yaml, default: {}}
+  model_variants: {$ref: model_variants.schema.yaml, default: {}}

@@ -62,3 +62,4 @@ properties:
     properties:
       pinion: {$ref: "#/$defs/support", default: {}}
       gear: {$ref: "#/$defs/support", default: {}}
+  support_axis_angle: {type: number, minimum: -90, maximum: 90, unit: degree, default: 0.0, description: "Angle β of the support axes (the x and y of `supports`) against the friction direction and the line of action (the paper's Fig. 1 frame is lost; docs/model.md, friction models). 0 = eq. (37); with anisotropic supports β ≠ 0 couples the friction-direction motion X_s, X_p back into the mesh deflection."}

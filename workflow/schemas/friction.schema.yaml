@@ -9,6 +9,13 @@ properties:
     default: coulomb
     description: Friction law used by the dynamics. coulomb = μ0 with direction reversal at the pitch point, eq. (11)-(12) (the paper's sweeps); ehl = per speed Ω, μ_j(φ) interpolated from the friction table at each pair's slide-to-roll ratio, entrainment speed and nominal load (MODEL §4), with the same reversal; μ0 is then unused.
   coefficient: {type: number, minimum: 0, maximum: 2, unit: "1", default: 0.05, description: Coulomb friction coefficient magnitude μ0 (swept in Fig. 13).}
+  sliding:
+    type: string
+    enum: [rigid, dynamic]
+    unit: "1"
+    default: rigid
+    description: "Sign of the friction force of each tooth pair in the dynamics (docs/model.md, friction models). rigid = λ_j of the rigid-body kinematics, reversal at the pitch point (eq. (10), the paper); dynamic = tanh(v_j/v_ε) of the pair's sliding velocity from the dynamic state (rigid sliding + vibratory rotations + friction-direction translations), so friction does work on the vibration."
+  sliding_velocity_scale: {type: number, exclusiveMinimum: 0, maximum: 100, unit: m s-1, default: 0.05, description: "Velocity scale v_ε of the regularised sign tanh(v_j/v_ε) of friction.sliding dynamic (default - the sliding speed at which the EHL traction curve of the friction table saturates, slide-to-roll ratio ~1 % at 5 m/s entrainment)."}
   empirical:
     type: object
     additionalProperties: false

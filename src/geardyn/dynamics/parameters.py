@@ -105,6 +105,15 @@ class GearModel:
     stiffness_variants: tuple = ()    # (μ, K_m,μ/K_m,0, harmonics, table/K_m,0) per μ
     friction_model: str = "coulomb"
     friction_table: object = field(default=None, compare=False, repr=False)  # EHL μ table
+    # friction models (docs/model.md "Friction models"); the defaults give eq. (37)
+    friction_sliding: str = "rigid"   # sign of friction: rigid kinematics or dynamic sliding
+    sliding_velocity_scale: float = 1.0  # v̄_ε = v_ε/(b_c ω_n) of the regularised sign
+    support_axis_angle: float = 0.0   # β, rad: support axes against (LOA, friction direction)
+
+    @property
+    def uses_variant_kernel(self) -> bool:
+        """True when a friction-model term beyond eq. (37) is on (:mod:`.variants`)."""
+        return self.friction_sliding == "dynamic" or self.support_axis_angle != 0.0
 
     # ------------------------------------------------------------------------------
     @classmethod
@@ -197,6 +206,9 @@ class GearModel:
             mesh_damping_mass=dyn["mesh_damping_mass"],
             friction_model=friction_model,
             friction_table=friction_table if friction_model == "ehl" else None,
+            friction_sliding=config["friction"]["sliding"],
+            sliding_velocity_scale=config["friction"]["sliding_velocity_scale"] / (b_c * omega_n),
+            support_axis_angle=math.radians(dyn["support_axis_angle"]),
         )
         return model.with_scalar("mesh_damping_ratio", dyn["mesh_damping_ratio"])
 

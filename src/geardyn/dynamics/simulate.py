@@ -7,7 +7,7 @@ from typing import Sequence
 
 import numpy as np
 
-from . import kernel
+from . import kernel, variants
 from .parameters import GearModel
 from .tables import build_tables
 
@@ -49,6 +49,8 @@ class Integrator:
     def prepare(self, models: Sequence[GearModel]):
         """Tables (B, N, 3, Q), steps (B, N) and parameters (B, 16) of the batch."""
         tabs, hs, pars, grid = [], [], [], None
+        if len({m.uses_variant_kernel for m in models}) > 1:
+            raise ValueError("a batch mixes eq. (37) models with friction-model variants")
         for m in models:
             g, h, tab = build_tables(m, self.steps)
             if grid is not None and not np.array_equal(g, grid):
@@ -56,7 +58,8 @@ class Integrator:
             grid = g
             tabs.append(tab)
             hs.append(h)
-            pars.append(m.parameter_vector())
+            pars.append(variants.parameter_vector(m) if m.uses_variant_kernel
+                        else m.parameter_vector())
         tab = np.ascontiguousarray(np.stack(tabs))
         h = np.ascontiguousarray(np.stack(hs))
         par = np.ascontiguousarray(np.stack(pars))
@@ -72,7 +75,19 @@ class Integrator:
         poincare, stats, status, traj, force, lle = kernel.allocate_outputs(
             n_batch, n_record, h.shape[1], record_trajectory, lyapunov)
         simd = n_batch > 1 if self.simd is None else self.simd
-        if self.threads > 1 and n_batch > 1:
+        if par.shape[1] == variants.N_PARAMS:
+            if self.threads > 1 and n_batch > 1:
+                import numba
+
+                numba.set_num_threads(min(self.threads, numba.config.NUMBA_NUM_THREADS))
+                variants.integrate_parallel(y, tab, h, par, n_transient, n_record, self.locate,
+                                            self.bound, poincare, stats, status, traj, force,
+                                            lle, max(1, -(-n_batch // self.threads)))
+            else:
+                variants.integrate_block(y, tab, h, par, n_transient, n_record, self.locate,
+                                         self.bound, poincare, stats, status, traj, force, lle,
+                                         0, n_batch)
+        elif self.threads > 1 and n_batch > 1:
             import numba
 
             numba.set_num_threads(min(self.threads, numba.config.NUMBA_NUM_THREADS))

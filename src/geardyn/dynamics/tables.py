@@ -158,24 +158,34 @@ def _friction_dependent_stiffness(model: GearModel, phi: np.ndarray, cache) -> n
     return lo if w == 0.0 else (1.0 - w) * lo + w * variant(j)
 
 
+def pair_friction(model: GearModel, phi: np.ndarray, cache: dict | None = None):
+    """Per tooth pair j: c_j μ_j (load share × friction magnitude), the rigid direction
+    λ_j (10) and the arm weight L_s,j r_bs/I_s + L_p,j r_bp/I_p (1/kg) of Γ."""
+    pair = model.pair
+    shares = load_shares(model, phi, cache)
+    cmu = shares * friction_magnitudes(model, phi, shares)
+    lam = np.array([pair.direction(phi, j) for j in range(shares.shape[0])])
+    weight = []
+    for j in range(shares.shape[0]):
+        ls, lp = pair.friction_arms(phi, j)
+        weight.append(ls * model.base_radius_pinion / model.inertia_pinion
+                      + lp * model.base_radius_gear / model.inertia_gear)
+    return cmu, lam, np.array(weight)
+
+
 def friction_terms(model: GearModel, phi: np.ndarray,
                    cache: dict | None = None) -> tuple[np.ndarray, np.ndarray]:
     """(Γ(φ), S(φ)) of eq. (37): μ_j λ_j with reversal λ_j (10) and magnitude μ_j = μ0
     (Coulomb, eq. (11)-(12)) or, with ``friction.model: ehl``, the EHL table at each
     pair's local slide-to-roll ratio, entrainment speed and nominal load (MODEL §4) for the
     pinion speed of this Ω (ω_s = Ω ω_n / Z_s)."""
-    pair = model.pair
-    shares = load_shares(model, phi, cache)
+    cmu, lam, weight = pair_friction(model, phi, cache)
     gamma = np.zeros_like(phi)
     s = np.zeros_like(phi)
-    mu = friction_magnitudes(model, phi, shares)
-    for j in range(shares.shape[0]):
-        lam = pair.direction(phi, j)
-        ls, lp = pair.friction_arms(phi, j)
-        cml = shares[j] * mu[j] * lam
+    for j in range(cmu.shape[0]):
+        cml = cmu[j] * lam[j]
         s += cml
-        gamma += cml * (ls * model.base_radius_pinion / model.inertia_pinion
-                        + lp * model.base_radius_gear / model.inertia_gear)
+        gamma += cml * weight[j]
     return model.equivalent_mass * gamma, s
 
 
@@ -185,9 +195,9 @@ def friction_magnitudes(model: GearModel, phi: np.ndarray, shares: np.ndarray) -
         return np.full_like(shares, model.friction_coefficient)
     from ..friction.table import mu_along_path
 
-    pinion_speed = model.omega * model.natural_frequency / model.pair.teeth_pinion
     nominal = model.input_torque / model.base_radius_pinion / model.pair.face_width
-    return mu_along_path(model.friction_table, model.pair, pinion_speed, phi, shares * nominal)
+    return mu_along_path(model.friction_table, model.pair, pinion_speed(model), phi,
+                         shares * nominal)
 
 
 def backlash(model: GearModel, phi: np.ndarray) -> np.ndarray:
@@ -216,9 +226,62 @@ def phase_quantities(model: GearModel, phi: np.ndarray, cache: dict | None = Non
     return q.reshape(np.shape(phi) + (N_QUANTITIES,))
 
 
+# ---- friction models (docs/model.md "Friction models"; kernel: .variants) -------------
+Q_ERROR_RATE = N_QUANTITIES          # ē′(τ)
+Q_PAIR = N_QUANTITIES + 1            # first column of pair 0; per pair the 4 below
+PAIR_LOAD_FRICTION, PAIR_ARM, PAIR_SLIDING, PAIR_DIRECTION = range(4)
+VARIANT_PAIRS = 2
+N_VARIANT_QUANTITIES = Q_PAIR + 4 * VARIANT_PAIRS
+
+
+def pinion_speed(model: GearModel) -> float:
+    """Nominal pinion speed ω_s = Ω ω_n / Z_s (rad/s) of the model's Ω."""
+    return model.omega * model.natural_frequency / model.pair.teeth_pinion
+
+
+def error_rate(model: GearModel, phi: np.ndarray) -> np.ndarray:
+    """ē′(τ) of eq. (33), the transmission-error part of the gears' relative velocity."""
+    out = np.zeros_like(phi)
+    for b, (amp, ph) in enumerate(zip(model.ste_amplitudes, model.ste_phases), start=1):
+        out -= amp * b * model.omega * np.sin(2.0 * math.pi * b * phi + ph)
+    return out
+
+
+def variant_quantities(model: GearModel, phi: np.ndarray, cache: dict | None = None) -> np.ndarray:
+    """The tabulated quantities of the friction-model kernel at phases ``phi`` (1-D):
+    those of :func:`phase_quantities`, then ē′ and per pair j: c_j μ_j, the dimensionless
+    arm g_j = m_e (L_s,j r_bs/I_s + L_p,j r_bp/I_p) (Γ = Σ c_j μ_j λ_j g_j), the rigid
+    sliding velocity v̄⁰_j = (ω_s L_s,j − ω_p L_p,j)/(b_c ω_n) and λ_j."""
+    flat = np.asarray(phi, float).ravel() % 1.0
+    pair = model.pair
+    if pair.max_pairs > VARIANT_PAIRS:
+        from ..errors import ConfigError
+
+        raise ConfigError(f"contact ratio {pair.contact_ratio:.3f}: the friction models "
+                          f"(friction.sliding, dynamics.support_axis_angle) support at most "
+                          f"{VARIANT_PAIRS} pairs in contact; allowed: contact ratio < 2")
+    out = np.zeros((flat.size, N_VARIANT_QUANTITIES))
+    out[:, :N_QUANTITIES] = phase_quantities(model, flat, cache)
+    out[:, Q_ERROR_RATE] = error_rate(model, flat)
+    cmu, lam, weight = pair_friction(model, flat, cache)
+    v_scale = model.displacement_scale * model.natural_frequency
+    for j in range(cmu.shape[0]):
+        u_s, u_p = pair.surface_speeds(flat, j, pinion_speed(model))
+        c = Q_PAIR + 4 * j
+        out[:, c + PAIR_LOAD_FRICTION] = cmu[j]
+        out[:, c + PAIR_ARM] = model.equivalent_mass * weight[j]
+        out[:, c + PAIR_SLIDING] = (u_s - u_p) / v_scale
+        out[:, c + PAIR_DIRECTION] = lam[j]
+    return out
+
+
 def build_tables(model: GearModel, steps_per_period: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(grid phases (N+1,), step lengths in τ (N,), tables (N, 3, Q)) for one model."""
     grid = step_grid(model.pair.breakpoint_phases(), steps_per_period)
     period = 2.0 * math.pi / model.omega  # mesh period in τ
     h = np.diff(grid) * period
-    return grid, h, phase_quantities(model, node_phases(grid))
+    phases = node_phases(grid)
+    if model.uses_variant_kernel:
+        return grid, h, variant_quantities(model, phases.ravel()).reshape(
+            phases.shape + (N_VARIANT_QUANTITIES,))
+    return grid, h, phase_quantities(model, phases)

@@ -1,0 +1,85 @@
+"""The model-variant study: the paper's friction-sensitive sweeps for every friction model.
+
+Per variant (config overrides of ``model_variants.variants``) and per study sweep (the
+``sweeps`` named by ``model_variants.sweeps``, with ``model_variants.points`` values, one
+unchunked continuation chain per direction), the sweep is integrated and labelled by the
+same analysis as the workflow's bifurcation datasets (:mod:`.analyse`, record extension
+included); :func:`comparison` reads the paper's numbers from
+:func:`geardyn.analysis.paper_regimes` (through :func:`geardyn.analysis.tables.paper_rows`)
+and puts ours beside them with a signed error.
+"""
+
+from __future__ import annotations
+
+import copy
+import json
+from typing import Mapping, Sequence
+
+import numpy as np
+import xarray as xr
+
+from ..analysis.tables import paper_rows
+from ..config import set_by_path, validate_config
+from .analyse import analyse_chunk, with_indicators
+from .parameters import GearModel
+from .sweep import DIRECTIONS, _sweep_dataset, run_chains, sweep_values
+
+# (figure, regime, statement kind, bound) of the paper's statements the table compares
+QUANTITIES = {
+    "chaos_onset": ("fig09", "chaos", "interval", "low"),
+    "chaos_exit": ("fig09", "chaos", "interval", "high"),
+    "p2_onset": ("fig09", "P2", "onset", "low"),
+    "p1_end": ("fig11", "P1", "interval", "high"),
+}
+
+
+def variant_config(config: Mapping, name: str) -> dict:
+    """The study config of variant ``name``: its overrides applied, validated again (an
+    invalid override is a one-line error naming the key)."""
+    out = copy.deepcopy(dict(config))
+    for item in config["model_variants"]["variants"][name]:
+        set_by_path(out, item)
+    return validate_config(out)
+
+
+def study_sweep(config: Mapping, name: str, mesh_stiffness=None,
+                friction_table=None) -> xr.Dataset:
+    """Sweep ``name`` at the study resolution, integrated and labelled (regime codes)."""
+    sweep = {**config["sweeps"][name], "points": config["model_variants"]["points"]}
+    values = sweep_values(sweep)
+    base = GearModel.from_config(config, mesh_stiffness, friction_table).with_scalars(
+        sweep.get("set", {}))
+    directions = [d for d in DIRECTIONS if d in sweep["directions"]]
+    chains = [list(values) if d == "up" else list(values[::-1]) for d in directions]
+    results = run_chains(base, sweep["parameter"], chains, config["solver"])
+    fields = [np.array([r[k] for r in res]) for k in range(5) for res in results]
+    n = len(directions)
+
+    def stack(k):  # (direction, value) in increasing value order
+        arr = [fields[k * n + d] for d in range(n)]
+        return np.stack([a if d == "up" else a[::-1] for a, d in zip(arr, directions)])
+
+    ds = _sweep_dataset(base, sweep, name, values, np.arange(values.size), directions,
+                        stack(0), stack(1), stack(2).astype(np.int8), stack(3), stack(4))
+    cfg = {**config, "sweeps": {name: sweep}}
+    return with_indicators(ds, analyse_chunk(ds, cfg, mesh_stiffness, friction_table))
+
+
+def comparison(variant: str, datasets: Sequence[xr.Dataset]) -> list[dict]:
+    """Rows of ``tables/model_variants_vs_paper.csv`` for one variant's study sweeps."""
+    rows = []
+    for ds in datasets:
+        mu0 = json.loads(ds.attrs["dimensionless_groups_json"])["friction_coefficient"]
+        for r in paper_rows(ds):
+            for quantity, (fig, regime, kind, bound) in QUANTITIES.items():
+                if r["figure"] != fig or r["regime"] != regime or r["kind"] != kind:
+                    continue
+                paper = r[f"paper_{bound}"]
+                ours = r[f"ours_{bound}"]
+                rows.append({
+                    "variant": variant, "sweep": r["sweep"], "figure": fig,
+                    "panel": r["panel"], "friction_coefficient": mu0, "quantity": quantity,
+                    "unit": r["unit"], "paper": paper, "ours": ours,
+                    "error": (ours - paper) if ours != "" and paper != "" else "",
+                    "ours_description": r["ours"]})
+    return rows

@@ -1,0 +1,69 @@
+# Model-variant study (docs/model.md, friction models): the friction-sensitive sweeps of the
+# paper for every friction model of model_variants.variants, and their comparison with the
+# paper. Not in `all` (six variants x four sweeps); run `snakemake model_variants`.
+
+VARIANTS = config["model_variants"]["variants"]
+VARIANT_CODE = code_digest("dynamics", "analysis", "geometry.py", "backlash.py", "io.py")
+
+
+def variant_inputs(wildcards):
+    """The stiffness stage always (the friction-dependent stiffness variant reads it), the
+    friction table when the config's friction model needs it."""
+    return {**dynamics_inputs(wildcards), "mesh_stiffness": f"{OUT}/intermediate/mesh_stiffness.nc"}
+
+
+rule model_variant_sweep:
+    message:
+        "Model variant {wildcards.variant}: sweep {wildcards.sweep}"
+    input:
+        unpack(variant_inputs),
+    output:
+        f"{OUT}/model_variants/{{variant}}/{{sweep}}.nc",
+    params:
+        model=model_params(),
+        study=section("sweeps", "analysis", "model_variants"),
+        code=VARIANT_CODE,
+    log:
+        f"{OUT}/logs/model_variants/{{variant}}/{{sweep}}.log",
+    benchmark:
+        f"{OUT}/benchmarks/model_variants/{{variant}}/{{sweep}}.tsv"
+    threads: 1
+    resources:
+        mem_mb=1500,
+        runtime=60,
+    conda:
+        CONDA_ENV
+    script:
+        "../scripts/model_variant_sweep.py"
+
+
+rule model_variants_table:
+    message:
+        "Model variants against the paper: table and figure"
+    input:
+        [f"{OUT}/model_variants/{v}/{s}.nc" for v in VARIANTS
+         for s in config["model_variants"]["sweeps"]],
+    output:
+        table=f"{OUT}/tables/model_variants_vs_paper.csv",
+        pdf=f"{OUT}/figures/model_variants_chaos.pdf",
+        png=f"{OUT}/figures/model_variants_chaos.png",
+    params:
+        variants=list(VARIANTS),
+        figures=config["figures"],
+        code=code_digest("dynamics/variant_study.py", "analysis", "plotting/model_variants.py",
+                         "plotting/common.py"),
+    log:
+        log_path("model_variants"),
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    conda:
+        CONDA_ENV
+    script:
+        "../scripts/model_variants_table.py"
+
+
+rule model_variants:
+    input:
+        rules.model_variants_table.output,
