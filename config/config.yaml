@@ -41,3 +41,7 @@ cases:
   fig14a: {set: {omega: 2.4, friction_coefficient: 0.46, mesh_damping_ratio: 0.05}, figure: fig14, panel: a}
   fig14b: {set: {omega: 2.4, friction_coefficient: 0.66, mesh_damping_ratio: 0.05}, figure: fig14, panel: b}
   fig14c: {set: {omega: 2.4, friction_coefficient: 0.69, mesh_damping_ratio: 0.05}, figure: fig14, panel: c}
+
+# The model-variant study (docs/model.md, friction models): 300 values per sweep and
+# direction, 300 transient + 100 recorded periods, one record extension to 1000 periods.
+model_variants: {points: 300}

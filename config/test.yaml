@@ -54,3 +54,6 @@ friction:
     path_points: 41
   fig06:
     slide_roll_points: 21
+
+# The model-variant study (docs/model.md, friction models), tiny.
+model_variants: {points: 8, transient_periods: 60, recorded_periods: 24, extend_record: [120]}

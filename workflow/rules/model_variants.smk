@@ -1,8 +1,12 @@
 # Model-variant study (docs/model.md, friction models): the friction-sensitive sweeps of the
 # paper for every friction model of model_variants.variants, and their comparison with the
 # paper. Not in `all` (six variants x four sweeps); run `snakemake model_variants`.
+from geardyn.dynamics.variant_study import variant_config
 
 VARIANTS = config["model_variants"]["variants"]
+# every variant's config is validated before any job runs (errors name the key)
+for _v in VARIANTS:
+    variant_config(config, _v)
 VARIANT_CODE = code_digest("dynamics", "analysis", "geometry.py", "backlash.py", "io.py")
 
 

@@ -35,8 +35,14 @@ QUANTITIES = {
 
 def variant_config(config: Mapping, name: str) -> dict:
     """The study config of variant ``name``: its overrides applied, validated again (an
-    invalid override is a one-line error naming the key)."""
+    invalid override is a one-line error naming the key); only the study's sweeps."""
     out = copy.deepcopy(dict(config))
+    out["sweeps"] = {s: out["sweeps"][s] for s in config["model_variants"]["sweeps"]}
+    out["cases"] = {}
+    study = config["model_variants"]
+    out["solver"] = {**out["solver"], "transient_periods": study["transient_periods"],
+                     "recorded_periods": study["recorded_periods"]}
+    out["analysis"] = {**out.get("analysis", {}), "extend_record": study["extend_record"]}
     for item in config["model_variants"]["variants"][name]:
         set_by_path(out, item)
     return validate_config(out)
