@@ -10,7 +10,10 @@ Measures, in one run on this machine:
      mesh period, against the kernel;
   3. a 1000-value Ω sweep × (500 transient + 200 recorded) periods × 256 steps on one core
      (16 continuation chains of consecutive sub-ranges with a 10-value warm-up overlap,
-     advanced in lockstep), with the SIMD path (the default for batches) and the scalar one.
+     advanced in lockstep), with the SIMD path (the default for batches) and the scalar one;
+  4. ``--variants``: the cost of each friction model (docs/model.md) against eq. (37), and
+     ``--before SRC``: the default model's kernel of another source tree (e.g. the
+     starting commit) and of this one, alternating in subprocesses of the same run.
 """
 from __future__ import annotations
 
@@ -21,6 +24,9 @@ import platform
 import sys
 import time
 from pathlib import Path
+
+import subprocess
+from dataclasses import replace
 
 import numpy as np
 from scipy.integrate import solve_ivp
@@ -96,10 +102,79 @@ def sweep_benchmark(model, points=1000, chains=16, overlap=10, transient=500, re
     return time.perf_counter() - t, sum(len(p) for p in plans)
 
 
+FRICTION_MODELS = {
+    "eq. (37), rigid friction sign": {},
+    "dynamic sliding": {"friction_sliding": "dynamic"},
+    "support axes at 20°": {"support_axis_angle": 0.349066},
+    "dynamic sliding + support axes": {"friction_sliding": "dynamic",
+                                       "support_axis_angle": 0.349066},
+}
+
+_TREE_SNIPPET = """
+import json, sys
+sys.path.insert(0, {bench!r})
+from bench_dynamics import kernel_ns_per_step
+from geardyn.config import load_config
+from geardyn.dynamics.parameters import GearModel
+m = GearModel.from_config(load_config()).with_scalar("friction_coefficient", 0.05)
+print(json.dumps({{f"batch {{b}}": kernel_ns_per_step(m, batch=b, periods={periods},
+                                                  simd=b > 1) for b in (1, 64)}}))
+"""
+
+
+def friction_model_costs(model, periods):
+    """ns per RK4 step per trajectory of each friction model (batch 1 and 64, one thread)."""
+    out = {}
+    for name, changes in FRICTION_MODELS.items():
+        m = replace(model.with_scalar("friction_coefficient", 0.05), **changes)
+        out[name] = {f"batch {b}{' + tangent' if ly else ''}":
+                     kernel_ns_per_step(m, batch=b, periods=periods, simd=b > 1, lyapunov=ly)
+                     for b in (1, 64) for ly in (False, True)}
+    return out
+
+
+def before_after(src_before: str, periods: int, rounds: int = 2):
+    """The default model's kernel (batch 1 scalar, batch 64 SIMD) of ``src_before`` and of
+    this tree, alternating (A B A B) so that machine load hits both alike."""
+    here = str(Path(__file__).resolve().parents[1] / "src")
+    bench = str(Path(__file__).resolve().parent)
+    code = _TREE_SNIPPET.format(bench=bench, periods=periods)
+    out = {"before": [], "after": []}
+    for _ in range(rounds):
+        for key, src in (("before", src_before), ("after", here)):
+            env = {**os.environ, "PYTHONPATH": src}
+            proc = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True,
+                                  text=True, check=True)
+            out[key].append(json.loads(proc.stdout.strip().splitlines()[-1]))
+    return out
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true", help="fewer periods (smoke run)")
+    ap.add_argument("--variants", action="store_true",
+                    help="only the friction models' cost (item 4)")
+    ap.add_argument("--before", metavar="SRC",
+                    help="with --variants: also the default kernel of the tree SRC (its src/)")
     args = ap.parse_args()
+    if args.variants:
+        periods = 20 if args.quick else 200
+        model = GearModel.from_config(load_config())
+        res = {"date": time.strftime("%Y-%m-%d %H:%M"), "load_average": os.getloadavg(),
+               "friction_models": friction_model_costs(model, periods)}
+        for name, ns in res["friction_models"].items():
+            print(f"{name:34s} " + "  ".join(f"{k} {v:6.1f}" for k, v in ns.items()))
+        if args.before:
+            res["before_after"] = before_after(args.before, periods)
+            for key, runs in res["before_after"].items():
+                print(f"default model, {key:6s}: " + "; ".join(
+                    ", ".join(f"{k} {v:.1f}" for k, v in r.items()) for r in runs))
+        res["load_average_end"] = os.getloadavg()
+        OUT.parent.mkdir(exist_ok=True)
+        history = json.loads(OUT.read_text()) if OUT.exists() else []
+        history.append(res)
+        OUT.write_text(json.dumps(history, indent=1))
+        return
     cfg = load_config()
     model = GearModel.from_config(cfg)
     periods = 20 if args.quick else 200

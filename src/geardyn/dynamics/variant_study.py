@@ -89,3 +89,43 @@ def comparison(variant: str, datasets: Sequence[xr.Dataset]) -> list[dict]:
                     "error": (ours - paper) if ours != "" and paper != "" else "",
                     "ours_description": r["ours"]})
     return rows
+
+
+def work_per_period(model: GearModel, solver: Mapping, periods: int = 10) -> dict:
+    """Mean work per mesh period on the vibration (dimensionless, units of K_m b_c²) after
+    ``solver['transient_periods']`` periods from the static equilibrium: input
+    (F̄_m − ē″) X′, damping losses (mesh and supports, along the support axes) and the work
+    of friction −F̄_N (Γ X′ + S (X_s′ − X_p′)), trapezoidal on the kernel's step grid, with
+    Γ, S of the model's friction sign (rigid λ_j or tanh of the dynamic sliding)."""
+    from .simulate import Integrator
+    from .tables import (PAIR_ARM, PAIR_DIRECTION, PAIR_LOAD_FRICTION, PAIR_SLIDING,
+                         Q_ERROR_ACCEL, Q_ERROR_RATE, Q_PAIR, variant_quantities)
+
+    integ = Integrator(dict(solver))
+    res = integ.run([model], model.static_equilibrium()[None], int(solver["transient_periods"]),
+                    periods, record_trajectory=True)
+    y, grid = res.trajectory[0], res.grid
+    q = variant_quantities(model, np.concatenate([np.tile(grid[:-1], periods), [0.0]]))
+    tau = np.concatenate([(np.arange(periods)[:, None] + grid[None, :-1]).ravel(), [periods]])
+    tau *= 2.0 * np.pi / model.omega
+    p = model.parameter_vector()
+    co, si = np.cos(model.support_axis_angle), np.sin(model.support_axis_angle)
+    d_vel = y[:, 1] + y[:, 3] - y[:, 5]
+    u, rel = y[:, 1] + q[:, Q_ERROR_RATE], y[:, 7] - y[:, 9]
+    gam = np.zeros(len(y))
+    s = np.zeros(len(y))
+    for j in range(2):
+        c = Q_PAIR + 4 * j
+        sig = (np.tanh((q[:, c + PAIR_SLIDING] + q[:, c + PAIR_ARM] * u + rel)
+                       / model.sliding_velocity_scale)
+               if model.friction_sliding == "dynamic" else q[:, c + PAIR_DIRECTION])
+        gam += q[:, c + PAIR_LOAD_FRICTION] * sig * q[:, c + PAIR_ARM]
+        s += q[:, c + PAIR_LOAD_FRICTION] * sig
+    force = res.force[0]
+    damp = p[1] * d_vel ** 2
+    for iy, ix, cy, cx, r in ((3, 7, 5, 11, 2), (5, 9, 8, 14, 3)):
+        vu, vw = co * y[:, iy] + si * y[:, ix], -si * y[:, iy] + co * y[:, ix]
+        damp += (p[cy] * vu ** 2 + p[cx] * vw ** 2) / p[r]
+    powers = {"input": (p[0] - q[:, Q_ERROR_ACCEL]) * y[:, 1], "damping": damp,
+              "friction": -force * (gam * y[:, 1] + s * rel)}
+    return {k: float(np.trapezoid(v, tau)) / periods for k, v in powers.items()}
