@@ -20,10 +20,12 @@ properties:
     description: Record extension of values whose indicators disagree (replaces analysis.extend_record in the study; docs/analysis.md).
   variants:
     type: object
-    minProperties: 1
     additionalProperties:
       type: array
       items: {type: string, pattern: "^[A-Za-z0-9_.]+=.+$"}
+      unit: "1"
+      default: []
+      description: "The overrides of one variant, e.g. [\"friction.sliding=dynamic\"]; [] = the config as it is."
     unit: "1"
     default:
       current: []

@@ -7,7 +7,7 @@ from geardyn.plotting.model_variants import chaos_window_figure
 
 with log_to(snakemake.log[0]) as log:
     variants = snakemake.params.variants
-    per_variant = len(snakemake.input) // len(variants)
+    per_variant = len(snakemake.input) // max(len(variants), 1)
     rows = []
     for k, variant in enumerate(variants):
         files = snakemake.input[k * per_variant:(k + 1) * per_variant]

@@ -20,6 +20,7 @@ import xarray as xr
 
 from ..analysis.tables import paper_rows
 from ..config import set_by_path, validate_config
+from ..errors import ConfigError
 from .analyse import analyse_chunk, with_indicators
 from .parameters import GearModel
 from .sweep import DIRECTIONS, _sweep_dataset, run_chains, sweep_values
@@ -36,6 +37,13 @@ QUANTITIES = {
 def variant_config(config: Mapping, name: str) -> dict:
     """The study config of variant ``name``: its overrides applied, validated again (an
     invalid override is a one-line error naming the key); only the study's sweeps."""
+    missing = [s for s in config["model_variants"]["sweeps"] if s not in config["sweeps"]]
+    if missing:
+        raise ConfigError(f"key 'model_variants.sweeps': value {missing[0]!r} is not a sweep "
+                          f"of the config; allowed: {', '.join(config['sweeps']) or 'none'}")
+    if name not in config["model_variants"]["variants"]:
+        raise ConfigError(f"model variant {name!r} is not in 'model_variants.variants'; "
+                          f"allowed: {', '.join(config['model_variants']['variants'])}")
     out = copy.deepcopy(dict(config))
     out["sweeps"] = {s: out["sweeps"][s] for s in config["model_variants"]["sweeps"]}
     out["cases"] = {}

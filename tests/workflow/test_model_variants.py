@@ -1,0 +1,34 @@
+"""`snakemake --cores 1 model_variants` on config/test.yaml (docs/model.md, friction models).
+
+One run (results/variants of the session's repository copy; about 1.5 min on two shared
+cores: the stiffness stage and 6 variants x 4 tiny sweeps): the table has every variant
+of the config (at least 5), the four compared quantities of each study sweep with the
+paper's number beside ours and a signed error, and the figure exists.
+"""
+from __future__ import annotations
+
+import csv
+
+from geardyn.analysis import paper_regimes
+
+
+def test_model_variants_target_writes_table_and_figure(workflow_repo, study, snakemake_run):
+    snakemake_run(workflow_repo, "model_variants", run="variants", cores=1)
+    out = workflow_repo / "results" / "variants"
+    with open(out / "tables" / "model_variants_vs_paper.csv", newline="") as fh:
+        rows = list(csv.DictReader(fh))
+    variants = study.config["model_variants"]["variants"]
+    assert len(variants) >= 5 and {r["variant"] for r in rows} == set(variants)
+    for r in rows:
+        assert r["paper"] != ""
+        if r["ours"] != "":
+            assert abs(float(r["error"]) - (float(r["ours"]) - float(r["paper"]))) < 1e-5
+    # the paper's chaos onset at μ0 = 0, 0.05, 0.09 (Fig. 9) is in every variant's rows
+    onset = {(r["variant"], r["panel"]): float(r["paper"]) for r in rows
+             if r["quantity"] == "chaos_onset"}
+    for panel in "abc":
+        paper = [s["low"] for s in paper_regimes("fig09", panel) if s["regime"] == "chaos"][0]
+        assert all(onset[(v, panel)] == paper for v in variants)
+    assert {r["quantity"] for r in rows if r["figure"] == "fig11"} == {"p1_end"}
+    for ext in ("pdf", "png"):
+        assert (out / "figures" / f"model_variants_chaos.{ext}").stat().st_size > 10_000
