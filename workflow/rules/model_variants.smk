@@ -16,29 +16,29 @@ def variant_inputs(wildcards):
     return {**dynamics_inputs(wildcards), "mesh_stiffness": f"{OUT}/intermediate/mesh_stiffness.nc"}
 
 
-rule model_variant_sweep:
+rule model_variant:
     message:
-        "Model variant {wildcards.variant}: sweep {wildcards.sweep}"
+        "Model variant {wildcards.variant}: the study sweeps"
     input:
         unpack(variant_inputs),
     output:
-        f"{OUT}/model_variants/{{variant}}/{{sweep}}.nc",
+        [f"{OUT}/model_variants/{{variant}}/{s}.nc" for s in config["model_variants"]["sweeps"]],
     params:
         model=model_params(),
         study=section("sweeps", "analysis", "model_variants"),
         code=VARIANT_CODE,
     log:
-        f"{OUT}/logs/model_variants/{{variant}}/{{sweep}}.log",
+        f"{OUT}/logs/model_variants/{{variant}}.log",
     benchmark:
-        f"{OUT}/benchmarks/model_variants/{{variant}}/{{sweep}}.tsv"
+        f"{OUT}/benchmarks/model_variants/{{variant}}.tsv"
     threads: 1
     resources:
         mem_mb=1500,
-        runtime=60,
+        runtime=120,
     conda:
         CONDA_ENV
     script:
-        "../scripts/model_variant_sweep.py"
+        "../scripts/model_variant.py"
 
 
 rule model_variants_table:
