@@ -142,7 +142,9 @@ def before_after(src_before: str, periods: int, rounds: int = 2):
     out = {"before": [], "after": []}
     for _ in range(rounds):
         for key, src in (("before", src_before), ("after", here)):
-            env = {**os.environ, "PYTHONPATH": src}
+            # the other tree is read, never written: numba and bytecode caches go to /tmp
+            env = {**os.environ, "PYTHONPATH": src, "PYTHONDONTWRITEBYTECODE": "1",
+                   "NUMBA_CACHE_DIR": f"/tmp/geardyn_bench_cache_{key}"}
             proc = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True,
                                   text=True, check=True)
             out[key].append(json.loads(proc.stdout.strip().splitlines()[-1]))

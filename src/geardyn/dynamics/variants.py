@@ -28,8 +28,8 @@ import numpy as np
 from .kernel import (N_STATS, P_2ZETA, P_BPX, P_BPY, P_BSX, P_BSY, P_CPX, P_CPY, P_CSX,
                      P_CSY, P_FM, P_KPX, P_KPY, P_KSX, P_KSY, P_RP, P_RS, S_F_INT, S_F_MAX,
                      S_F_MIN, S_T_BACK, S_T_SEP, S_T_TOTAL, S_X_MAX, S_X_MIN, S_X_SQ,
-                     STATUS_OK, _JIT, _MAX_SPLITS, _divergence, _first_crossing, _freeze,
-                     _regions_changed, dead_zone)
+                     STATUS_OK, _JIT, _MAX_SPLITS, _axpy10, _divergence, _first_crossing,
+                     _freeze, _regions_changed, _rk4_sum, dead_zone)
 from .tables import (PAIR_ARM, PAIR_DIRECTION, PAIR_LOAD_FRICTION, PAIR_SLIDING, Q_BACKLASH,
                      Q_ERROR_ACCEL, Q_ERROR_RATE, Q_PAIR, Q_STIFFNESS)
 
@@ -138,48 +138,27 @@ def _jv(y, v, row, s, p):
             px + p[P_RP] * (df * fs + f * dfs))
 
 
-@nb.njit(inline="always", **_JIT)
-def _axpy(y, c, k):
-    return (y[0] + c * k[0], y[1] + c * k[1], y[2] + c * k[2], y[3] + c * k[3],
-            y[4] + c * k[4], y[5] + c * k[5], y[6] + c * k[6], y[7] + c * k[7],
-            y[8] + c * k[8], y[9] + c * k[9])
-
-
-@nb.njit(inline="always", **_JIT)
-def _combine(y, w, k1, k2, k3, k4):
-    return (y[0] + w * (k1[0] + 2.0 * (k2[0] + k3[0]) + k4[0]),
-            y[1] + w * (k1[1] + 2.0 * (k2[1] + k3[1]) + k4[1]),
-            y[2] + w * (k1[2] + 2.0 * (k2[2] + k3[2]) + k4[2]),
-            y[3] + w * (k1[3] + 2.0 * (k2[3] + k3[3]) + k4[3]),
-            y[4] + w * (k1[4] + 2.0 * (k2[4] + k3[4]) + k4[4]),
-            y[5] + w * (k1[5] + 2.0 * (k2[5] + k3[5]) + k4[5]),
-            y[6] + w * (k1[6] + 2.0 * (k2[6] + k3[6]) + k4[6]),
-            y[7] + w * (k1[7] + 2.0 * (k2[7] + k3[7]) + k4[7]),
-            y[8] + w * (k1[8] + 2.0 * (k2[8] + k3[8]) + k4[8]),
-            y[9] + w * (k1[9] + 2.0 * (k2[9] + k3[9]) + k4[9]))
-
-
 @nb.njit(**_JIT)
 def _rk4(y, v, tangent, h, row, s0, s1, p):
     """One RK4 step of length h from fraction s0 to s1 of the step (and of v if tangent)."""
     c = 0.5 * h
     sm = 0.5 * (s0 + s1)
     k1 = _deriv(y, row, s0, p)
-    y2 = _axpy(y, c, k1)
+    y2 = _axpy10(y, c, k1)
     k2 = _deriv(y2, row, sm, p)
-    y3 = _axpy(y, c, k2)
+    y3 = _axpy10(y, c, k2)
     k3 = _deriv(y3, row, sm, p)
-    y4 = _axpy(y, h, k3)
+    y4 = _axpy10(y, h, k3)
     k4 = _deriv(y4, row, s1, p)
     w = h / 6.0
-    yn = _combine(y, w, k1, k2, k3, k4)
+    yn = _rk4_sum(y, w, k1, k2, k3, k4)
     if not tangent:
         return yn, v
     j1 = _jv(y, v, row, s0, p)
-    j2 = _jv(y2, _axpy(v, c, j1), row, sm, p)
-    j3 = _jv(y3, _axpy(v, c, j2), row, sm, p)
-    j4 = _jv(y4, _axpy(v, h, j3), row, s1, p)
-    return yn, _combine(v, w, j1, j2, j3, j4)
+    j2 = _jv(y2, _axpy10(v, c, j1), row, sm, p)
+    j3 = _jv(y3, _axpy10(v, c, j2), row, sm, p)
+    j4 = _jv(y4, _axpy10(v, h, j3), row, s1, p)
+    return yn, _rk4_sum(v, w, j1, j2, j3, j4)
 
 
 @nb.njit(inline="always", **_JIT)
