@@ -1,4 +1,4 @@
-"""Involute spur-gear pair: radii, line of action, contact ratio, friction arms (MODEL §1-§2).
+"""Involute spur-gear pair: radii, line of action, contact ratio, friction arms (docs/model.md#geometry, #kinematics).
 
 Conventions (paper eq. (7)-(10), Fig. 4): X and Y are the base-circle tangent points of
 the line of action on the pinion (s) and gear (p) side, A the start and D the end of
@@ -22,6 +22,16 @@ import numpy as np
 from .errors import GeometryError
 
 
+def pinion_angular_speed(pinion_speed_rpm: float) -> float:
+    """ω_s (rad/s) from the pinion speed n_s (r/min)."""
+    return pinion_speed_rpm * 2.0 * math.pi / 60.0
+
+
+def input_torque(power: float, pinion_speed_rpm: float) -> float:
+    """Pinion torque T_s = P / ω_s (N m) for power P (W) at n_s (r/min)."""
+    return power / pinion_angular_speed(pinion_speed_rpm)
+
+
 def involute(alpha: float) -> float:
     """inv α = tan α − α (rad)."""
     return math.tan(alpha) - alpha
@@ -39,7 +49,7 @@ def _inverse_involute(value: float) -> float:
 
 @dataclass(frozen=True)
 class ToothGeometry:
-    """One gear's tooth in its own frame (MODEL §1; used by the stiffness models).
+    """One gear's tooth in its own frame (docs/model.md#geometry; used by the stiffness models).
 
     The tooth centre line is the x axis through the gear centre.  A point of the
     involute flank with pressure angle α_r lies at radius r = r_b / cos α_r and polar
@@ -216,7 +226,7 @@ class GearPair:
         if power <= 0.0 or pinion_speed_rpm <= 0.0:
             raise GeometryError(f"operating load: power {power!r} W and pinion speed "
                                 f"{pinion_speed_rpm!r} r/min must both be > 0")
-        torque = power / (pinion_speed_rpm * 2.0 * math.pi / 60.0)
+        torque = input_torque(power, pinion_speed_rpm)
         return torque, torque / self.base_radius_pinion
 
     # ---- circles ------------------------------------------------------------------

@@ -1,4 +1,4 @@
-"""Checks of the friction models beyond eq. (37) (docs/model.md, friction models).
+"""Checks of the friction models beyond eq. (37) (docs/model.md#friction-models).
 
 * μ0 → 0: the dynamic-sliding model on its own kernel equals eq. (37) on the default
   kernel to the bit (states, Poincaré points, statistics, λ1), scalar and SIMD paths;

@@ -1,4 +1,4 @@
-"""`snakemake --cores 1 model_variants` on config/test.yaml (docs/model.md, friction models).
+"""`snakemake --cores 1 model_variants` on config/test.yaml (docs/model.md#friction-models).
 
 One run (results/variants of the session's repository copy; about 1.5 min on two shared
 cores: the stiffness stage and 6 variants x 4 tiny sweeps): the table has every variant

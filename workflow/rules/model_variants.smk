@@ -1,19 +1,23 @@
-# Model-variant study (docs/model.md, friction models): the friction-sensitive sweeps of the
+# Model-variant study (docs/model.md#friction-models): the friction-sensitive sweeps of the
 # paper for every friction model of model_variants.variants, and their comparison with the
 # paper. Not in `all` (six variants x four sweeps); run `snakemake model_variants`.
+from geardyn.dynamics.parameters import model_config, needs_friction_table
 from geardyn.dynamics.variant_study import variant_config
 
 VARIANTS = config["model_variants"]["variants"]
 # every variant's config is validated before any job runs (errors name the key)
 for _v in VARIANTS:
     variant_config(config, _v)
-VARIANT_CODE = code_digest("dynamics", "analysis", "geometry.py", "backlash.py", "io.py")
+VARIANT_CODE = code_digest("geardyn.dynamics.variant_study")
 
 
 def variant_inputs(wildcards):
     """The stiffness stage always (the friction-dependent stiffness variant reads it), the
     friction table when the config's friction model needs it."""
-    return {**dynamics_inputs(wildcards), "mesh_stiffness": f"{OUT}/intermediate/mesh_stiffness.nc"}
+    inputs = {"mesh_stiffness": f"{OUT}/{STAGE_OUTPUTS['mesh_stiffness']}"}
+    if needs_friction_table(config):
+        inputs["friction_table"] = f"{OUT}/{STAGE_OUTPUTS['friction_table']}"
+    return inputs
 
 
 rule model_variant:
@@ -24,7 +28,7 @@ rule model_variant:
     output:
         [f"{OUT}/model_variants/{{variant}}/{s}.nc" for s in config["model_variants"]["sweeps"]],
     params:
-        model=model_params(),
+        model=model_config(config),
         study=section("sweeps", "analysis", "model_variants"),
         code=VARIANT_CODE,
     log:
@@ -54,8 +58,7 @@ rule model_variants_table:
     params:
         variants=list(VARIANTS),
         figures=config["figures"],
-        code=code_digest("dynamics/variant_study.py", "analysis", "plotting/model_variants.py",
-                         "plotting/common.py"),
+        code=code_digest("geardyn.dynamics.variant_study", "geardyn.plotting.model_variants"),
     log:
         log_path("model_variants"),
     threads: 1

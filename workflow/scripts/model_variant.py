@@ -1,5 +1,5 @@
 """The study sweeps of one model variant, integrated and labelled (rule model_variant)."""
-from geardyn.dynamics.cli import solver_settings
+from geardyn.dynamics.simulate import solver_settings
 from geardyn.dynamics.variant_study import study_sweep, variant_config
 from geardyn.io import read_named, write_dataset
 from geardyn.logs import log_to

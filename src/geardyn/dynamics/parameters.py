@@ -1,6 +1,6 @@
-"""SI configuration → the dimensionless model of eq. (35)–(37) (MODEL §6).
+"""SI configuration → the dimensionless model of eq. (35)–(37) (docs/model.md#dynamics).
 
-This module is the one place where SI becomes dimensionless.  Notation (MODEL §6):
+This module is the one place where SI becomes dimensionless.  Notation (docs/model.md#dynamics):
 x_i = r_bi θ_i, m_es = I_s/r_bs², m_ep = I_p/r_bp², m_e = m_es m_ep/(m_es + m_ep),
 ω_n = sqrt(K_m/m_e), τ = ω_n t, displacement scale b_c, Ω = ω_h/ω_n,
 F̄_m = T_s/(r_bs K_m b_c), ζ_m = C_m/(2 m_e ω_n), k̄(φ) = K(φ)/K_m,
@@ -20,7 +20,8 @@ from typing import Mapping
 import numpy as np
 
 from ..errors import ConfigError
-from ..geometry import GearPair
+from ..geometry import GearPair, input_torque
+from ..sweepable import PARAMETERS
 
 STATE_NAMES = ("x_sp", "x_sp_velocity", "y_s", "y_s_velocity", "y_p", "y_p_velocity",
                "x_s", "x_s_velocity", "x_p", "x_p_velocity")
@@ -37,14 +38,33 @@ STATE_LONG_NAMES = (
     "dimensionless gear velocity dX_p/dtau",
 )
 
-# Scalar study parameters that sweeps and cases may set (schema: sweeps.$defs.scalars).
-SCALAR_PARAMETERS = {
-    "omega": ("dimensionless mesh frequency Omega = omega_h/omega_n", "1"),
-    "half_backlash": ("half backlash b_h", "m"),
-    "friction_coefficient": ("Coulomb friction coefficient mu_0", "1"),
-    "mesh_damping_ratio": ("mesh damping ratio zeta", "1"),
-    "ste_amplitude": ("amplitude of the first static transmission error harmonic", "m"),
-}
+def needs_mesh_stiffness(config: Mapping) -> bool:
+    """Whether the model reads the stiffness-stage dataset (``ltca_*`` stiffness or
+    ``ltca`` load sharing)."""
+    dyn = config["dynamics"]
+    return dyn["mesh_stiffness"]["source"] != "rectangular" or dyn["load_sharing"] == "ltca"
+
+
+def needs_friction_table(config: Mapping) -> bool:
+    """Whether the model reads the friction-stage dataset (``friction.model: ehl``)."""
+    return config["friction"]["model"] == "ehl"
+
+
+def model_config(config: Mapping) -> dict:
+    """The config an integration depends on, and nothing else (its rule params): the
+    model sections and ``solver``; of ``backlash`` the W–M settings only when the model
+    is fractal; of ``friction`` the law, μ0 and the friction model's sign (an EHL table
+    arrives as a dataset)."""
+    from ..config import subtree
+
+    out = subtree(config, "gear", "material", "operating", "dynamics", "solver")
+    b = subtree(config, "backlash")["backlash"]
+    out["backlash"] = b if b["model"] != "constant" else {
+        "model": b["model"], "half_backlash": b["half_backlash"]}
+    f = config["friction"]
+    out["friction"] = {k: f[k] for k in ("model", "coefficient", "sliding",
+                                         "sliding_velocity_scale")}
+    return out
 
 
 @dataclass(frozen=True)
@@ -127,7 +147,7 @@ class GearModel:
         dyn, op = config["dynamics"], config["operating"]
         ms = dyn["mesh_stiffness"]
         source = ms["source"]
-        if mesh_stiffness is None and (source != "rectangular" or dyn["load_sharing"] == "ltca"):
+        if mesh_stiffness is None and needs_mesh_stiffness(config):
             if "stiffness" not in config:
                 raise ConfigError(f"key 'dynamics.mesh_stiffness.source': value {source!r} "
                                   "needs the mesh-stiffness dataset or the 'stiffness' section")
@@ -168,7 +188,7 @@ class GearModel:
         m_e = m_es * m_ep / (m_es + m_ep)
         omega_n = math.sqrt(k_mean / m_e)
         b_c = dyn["displacement_scale"]
-        torque = op["power"] / (op["pinion_speed"] * 2.0 * math.pi / 60.0)
+        torque = input_torque(op["power"], op["pinion_speed"])
         m_s, m_p = pair.mass_pinion, pair.mass_gear
 
         def support(side: Mapping, axis: str, mass: float) -> SupportGroups:
@@ -178,7 +198,7 @@ class GearModel:
                                  side[f"clearance_{axis}"] / b_c)
 
         friction_model = config["friction"]["model"]
-        if friction_model == "ehl" and friction_table is None:
+        if needs_friction_table(config) and friction_table is None:
             raise ConfigError("key 'friction.model': value 'ehl' needs the friction table "
                               "(intermediate/friction_table.nc, geardyn friction-table)")
         sp, sg = dyn["supports"]["pinion"], dyn["supports"]["gear"]
@@ -238,7 +258,7 @@ class GearModel:
             return replace(self, mesh_damping_ratio=float(value),
                            mesh_damping=c_m / (2.0 * self.equivalent_mass * self.natural_frequency))
         raise ConfigError(f"unknown scalar parameter {name!r}; allowed: "
-                          + ", ".join(SCALAR_PARAMETERS))
+                          + ", ".join(PARAMETERS))
 
     def with_scalars(self, values: Mapping[str, float]) -> "GearModel":
         m = self

@@ -21,7 +21,7 @@ import xarray as xr
 from ..analysis.tables import paper_rows
 from ..config import set_by_path, validate_config
 from ..errors import ConfigError
-from .analyse import analyse_chunk, with_indicators
+from ..analysis.record_extension import analyse_chunk, with_indicators
 from .parameters import GearModel
 from .sweep import DIRECTIONS, _sweep_dataset, run_chains, sweep_values
 

@@ -1,4 +1,4 @@
-"""Scalar RK4 kernel of the friction models beyond eq. (37) (docs/model.md, friction models).
+"""Scalar RK4 kernel of the friction models beyond eq. (37) (docs/model.md#friction-models).
 
 The same integrator as :mod:`.kernel` (step grid, three-node tables, dead-zone crossing
 location, statistics, Benettin λ1, divergence freeze) on a right-hand side with

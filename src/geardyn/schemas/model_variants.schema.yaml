@@ -1,4 +1,4 @@
-description: "The model-variant study (target model_variants, docs/model.md, friction models) - the Fig. 9 speed sweeps at μ0 = 0, 0.05, 0.09 and the Fig. 11 backlash sweep at μ0 = 0.05, both directions, for every variant, labelled by geardyn.analysis and compared with the paper."
+description: "The model-variant study (target model_variants, docs/model.md#friction-models) - the Fig. 9 speed sweeps at μ0 = 0, 0.05, 0.09 and the Fig. 11 backlash sweep at μ0 = 0.05, both directions, for every variant, labelled by geardyn.analysis and compared with the paper."
 type: object
 additionalProperties: false
 properties:
