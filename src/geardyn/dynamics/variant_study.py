@@ -23,6 +23,7 @@ from ..config import set_by_path, validate_config
 from ..errors import ConfigError
 from ..analysis.record_extension import analyse_chunk, with_indicators
 from .parameters import GearModel
+from .stage import LABELS
 from .sweep import DIRECTIONS, _sweep_dataset, run_chains, sweep_values
 
 # (figure, regime, statement kind, bound) of the paper's statements the table compares
@@ -75,6 +76,7 @@ def study_sweep(config: Mapping, name: str, mesh_stiffness=None,
 
     ds = _sweep_dataset(base, sweep, name, values, np.arange(values.size), directions,
                         stack(0), stack(1), stack(2).astype(np.int8), stack(3), stack(4))
+    ds.attrs.update({k: sweep[k] for k in LABELS})  # the paper statements it is matched to
     cfg = {**config, "sweeps": {name: sweep}}
     return with_indicators(ds, analyse_chunk(ds, cfg, mesh_stiffness, friction_table))
 
