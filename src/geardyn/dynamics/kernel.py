@@ -1,6 +1,6 @@
 """Compiled fixed-step RK4 kernel of eq. (37), batched over trajectories.
 
-Design (MODEL §7):
+Design (docs/dynamics.md, "The kernel"):
 
 * The step grid repeats every mesh period and contains every time-scheduled breakpoint,
   so the time-dependent coefficients are smooth inside every step; their values at the
