@@ -1,6 +1,6 @@
 """Compiled fixed-step RK4 kernel of eq. (37), batched over trajectories.
 
-Design (MODEL §7):
+Design (docs/dynamics.md, "The kernel"):
 
 * The step grid repeats every mesh period and contains every time-scheduled breakpoint,
   so the time-dependent coefficients are smooth inside every step; their values at the
@@ -71,6 +71,21 @@ def _deriv(y0, y1, y2, y3, y4, y5, y6, y7, y8, y9, k, gam, s, bh, edd, p):
 
 
 @nb.njit(inline="always", **_JIT)
+def _rk4_sum(y, w, k1, k2, k3, k4):
+    """The RK4 update y + w (k1 + 2 (k2 + k3) + k4) of a 10-state tuple, w = h/6."""
+    return (y[0] + w * (k1[0] + 2.0 * (k2[0] + k3[0]) + k4[0]),
+            y[1] + w * (k1[1] + 2.0 * (k2[1] + k3[1]) + k4[1]),
+            y[2] + w * (k1[2] + 2.0 * (k2[2] + k3[2]) + k4[2]),
+            y[3] + w * (k1[3] + 2.0 * (k2[3] + k3[3]) + k4[3]),
+            y[4] + w * (k1[4] + 2.0 * (k2[4] + k3[4]) + k4[4]),
+            y[5] + w * (k1[5] + 2.0 * (k2[5] + k3[5]) + k4[5]),
+            y[6] + w * (k1[6] + 2.0 * (k2[6] + k3[6]) + k4[6]),
+            y[7] + w * (k1[7] + 2.0 * (k2[7] + k3[7]) + k4[7]),
+            y[8] + w * (k1[8] + 2.0 * (k2[8] + k3[8]) + k4[8]),
+            y[9] + w * (k1[9] + 2.0 * (k2[9] + k3[9]) + k4[9]))
+
+
+@nb.njit(inline="always", **_JIT)
 def _rk4(y, h, q0, qm, q1, p):
     """One classical RK4 step of length h; q0/qm/q1 = coefficients at start/mid/end."""
     k1 = _deriv(y[0], y[1], y[2], y[3], y[4], y[5], y[6], y[7], y[8], y[9],
@@ -85,17 +100,7 @@ def _rk4(y, h, q0, qm, q1, p):
     k4 = _deriv(y[0] + h * k3[0], y[1] + h * k3[1], y[2] + h * k3[2], y[3] + h * k3[3],
                 y[4] + h * k3[4], y[5] + h * k3[5], y[6] + h * k3[6], y[7] + h * k3[7],
                 y[8] + h * k3[8], y[9] + h * k3[9], q1[0], q1[1], q1[2], q1[3], q1[4], p)
-    w = h / 6.0
-    return (y[0] + w * (k1[0] + 2.0 * (k2[0] + k3[0]) + k4[0]),
-            y[1] + w * (k1[1] + 2.0 * (k2[1] + k3[1]) + k4[1]),
-            y[2] + w * (k1[2] + 2.0 * (k2[2] + k3[2]) + k4[2]),
-            y[3] + w * (k1[3] + 2.0 * (k2[3] + k3[3]) + k4[3]),
-            y[4] + w * (k1[4] + 2.0 * (k2[4] + k3[4]) + k4[4]),
-            y[5] + w * (k1[5] + 2.0 * (k2[5] + k3[5]) + k4[5]),
-            y[6] + w * (k1[6] + 2.0 * (k2[6] + k3[6]) + k4[6]),
-            y[7] + w * (k1[7] + 2.0 * (k2[7] + k3[7]) + k4[7]),
-            y[8] + w * (k1[8] + 2.0 * (k2[8] + k3[8]) + k4[8]),
-            y[9] + w * (k1[9] + 2.0 * (k2[9] + k3[9]) + k4[9]))
+    return _rk4_sum(y, h / 6.0, k1, k2, k3, k4)
 
 
 @nb.njit(inline="always", **_JIT)
@@ -153,16 +158,7 @@ def _rk4_tangent(y, v, h, q0, qm, q1, p):
                  q1[0], q1[1], q1[2], q1[3], q1[4], p)
     k4 = _jv(y4[0], y4[2], y4[4], v4[0], v4[1], v4[2], v4[3], v4[4], v4[5], q1[0], q1[1], q1[3], p)
     w = h / 6.0
-    yn = (y[0] + w * (k1y[0] + 2.0 * (k2y[0] + k3y[0]) + k4y[0]),
-          y[1] + w * (k1y[1] + 2.0 * (k2y[1] + k3y[1]) + k4y[1]),
-          y[2] + w * (k1y[2] + 2.0 * (k2y[2] + k3y[2]) + k4y[2]),
-          y[3] + w * (k1y[3] + 2.0 * (k2y[3] + k3y[3]) + k4y[3]),
-          y[4] + w * (k1y[4] + 2.0 * (k2y[4] + k3y[4]) + k4y[4]),
-          y[5] + w * (k1y[5] + 2.0 * (k2y[5] + k3y[5]) + k4y[5]),
-          y[6] + w * (k1y[6] + 2.0 * (k2y[6] + k3y[6]) + k4y[6]),
-          y[7] + w * (k1y[7] + 2.0 * (k2y[7] + k3y[7]) + k4y[7]),
-          y[8] + w * (k1y[8] + 2.0 * (k2y[8] + k3y[8]) + k4y[8]),
-          y[9] + w * (k1y[9] + 2.0 * (k2y[9] + k3y[9]) + k4y[9]))
+    yn = _rk4_sum(y, w, k1y, k2y, k3y, k4y)
     vn = (v[0] + w * (k1[0] + 2.0 * (k2[0] + k3[0]) + k4[0]),
           v[1] + w * (k1[1] + 2.0 * (k2[1] + k3[1]) + k4[1]),
           v[2] + w * (k1[2] + 2.0 * (k2[2] + k3[2]) + k4[2]),

@@ -53,7 +53,8 @@ def needs_friction_table(config: Mapping) -> bool:
 def model_config(config: Mapping) -> dict:
     """The config an integration depends on, and nothing else (its rule params): the
     model sections and ``solver``; of ``backlash`` the W–M settings only when the model
-    is fractal; of ``friction`` the law and μ0 (an EHL table arrives as a dataset)."""
+    is fractal; of ``friction`` the law, μ0 and the friction model's sign (an EHL table
+    arrives as a dataset)."""
     from ..config import subtree
 
     out = subtree(config, "gear", "material", "operating", "dynamics", "solver")
@@ -61,7 +62,8 @@ def model_config(config: Mapping) -> dict:
     out["backlash"] = b if b["model"] != "constant" else {
         "model": b["model"], "half_backlash": b["half_backlash"]}
     f = config["friction"]
-    out["friction"] = {"model": f["model"], "coefficient": f["coefficient"]}
+    out["friction"] = {k: f[k] for k in ("model", "coefficient", "sliding",
+                                         "sliding_velocity_scale")}
     return out
 
 
@@ -123,6 +125,15 @@ class GearModel:
     stiffness_variants: tuple = ()    # (μ, K_m,μ/K_m,0, harmonics, table/K_m,0) per μ
     friction_model: str = "coulomb"
     friction_table: object = field(default=None, compare=False, repr=False)  # EHL μ table
+    # friction models (docs/model.md "Friction models"); the defaults give eq. (37)
+    friction_sliding: str = "rigid"   # sign of friction: rigid kinematics or dynamic sliding
+    sliding_velocity_scale: float = 1.0  # v̄_ε = v_ε/(b_c ω_n) of the regularised sign
+    support_axis_angle: float = 0.0   # β, rad: support axes against (LOA, friction direction)
+
+    @property
+    def uses_variant_kernel(self) -> bool:
+        """True when a friction-model term beyond eq. (37) is on (:mod:`.variants`)."""
+        return self.friction_sliding == "dynamic" or self.support_axis_angle != 0.0
 
     # ------------------------------------------------------------------------------
     @classmethod
@@ -215,6 +226,9 @@ class GearModel:
             mesh_damping_mass=dyn["mesh_damping_mass"],
             friction_model=friction_model,
             friction_table=friction_table if friction_model == "ehl" else None,
+            friction_sliding=config["friction"]["sliding"],
+            sliding_velocity_scale=config["friction"]["sliding_velocity_scale"] / (b_c * omega_n),
+            support_axis_angle=math.radians(dyn["support_axis_angle"]),
         )
         return model.with_scalar("mesh_damping_ratio", dyn["mesh_damping_ratio"])
 
