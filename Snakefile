@@ -4,13 +4,20 @@ from snakemake.utils import min_version
 min_version("9.11")
 
 
-configfile: "config/config.yaml"
+from geardyn.config import workflow_config
+from geardyn.errors import ConfigError
 
-
-from geardyn.config import validate_config
-
-# Validate (and fill defaults) before any job is scheduled; errors name key, value, allowed.
-validate_config(config)
+# The study is the one --configfile (config/config.yaml without one), complete on its own
+# with the schema defaults and never merged with another file; --config values go on top.
+# Read, validated and defaults filled by the function `geardyn config` uses, before any
+# job is scheduled; errors name the key, the value and what is allowed.
+try:
+    _study = workflow_config(workflow.overwrite_configfiles,
+                             workflow.config_settings.overwrite_config)
+except ConfigError as _exc:
+    raise WorkflowError(str(_exc)) from None
+config.clear()
+config.update(_study)
 
 
 include: "workflow/rules/common.smk"

@@ -1,5 +1,5 @@
 """Bad configurations fail before any job runs, with a message naming the key, the value
-and what is allowed (issue 10).
+and what is allowed.
 
 The table goes through :func:`geardyn.config.validate_config`, the function the
 Snakefile calls before scheduling; three cases also go through ``snakemake -n`` in a
@@ -26,8 +26,8 @@ DELETE = object()
 
 # A valid base: the CI config plus one small sweep and one case, so that every section
 # the table mutates exists.
-SWEEP = {"parameter": "omega", "start": 0.5, "stop": 3.5, "points": 4, "chunks": 2}
-CASE = {"set": {"omega": 1.2}, "figure": "fig10", "panel": "a"}
+SWEEP = {"parameter": "omega", "start": 0.5, "stop": 3.5, "points": 4, "chunks": 2, "panel": "z"}
+CASE = {"set": {"omega": 1.2}, "figure": "fig10", "panel": "z"}
 
 
 def base_config() -> dict:
@@ -113,11 +113,11 @@ CASES = [
      [f"{S}.parameter", "'speed'", "one of", "'omega'"]),
     ("swept_parameter_also_fixed", {f"{S}.set": {"omega": 1.0}},
      [f"{S}.set.omega", "swept parameter", "cannot"]),
-    # -- 1e-6 written as a string (YAML reads exponent-only floats as str) -------------------
-    ("exponent_float_as_string", {"dynamics.displacement_scale": "1e-6"},
-     ["dynamics.displacement_scale", "'1e-6'", "a number", "1.0e-6"]),
-    ("exponent_float_as_string_lubricant", {"lubricant.pressure_viscosity_coefficient": "2.2e-8"},
-     ["lubricant.pressure_viscosity_coefficient", "'2.2e-8'", "a number", "decimal point"]),
+    # -- a number in quotes is a string ------------------------------------------------------
+    ("quoted_float", {"dynamics.displacement_scale": "1e-6"},
+     ["dynamics.displacement_scale", "'1e-6'", "a finite number", "quoted"]),
+    ("quoted_float_lubricant", {"lubricant.pressure_viscosity_coefficient": "2.2e-8"},
+     ["lubricant.pressure_viscosity_coefficient", "'2.2e-8'", "a finite number", "quotes"]),
     # -- unknown keys ------------------------------------------------------------------------
     ("unknown_key_typo", {"gear.modul": 0.003}, ["'modul'", "'gear'", "allowed keys", "module"]),
     ("unknown_section", {"dynamic": {"omega": 1.0}},
@@ -201,8 +201,8 @@ def repo_copy(tmp_path_factory, repo_copier) -> Path:
 
 # Raw YAML text, so that `1e-6` goes through YAML exactly as a user would write it.
 WORKFLOW_CASES = [
-    ("exponent_as_string", "dynamics:\n  displacement_scale: 1e-6\n",
-     ["dynamics.displacement_scale", "'1e-6'", "1.0e-6"]),
+    ("quoted_number", "dynamics:\n  displacement_scale: '1e-6'\n",
+     ["dynamics.displacement_scale", "'1e-6'", "quoted"]),
     ("negative_mesh_stiffness", "dynamics:\n  mesh_stiffness:\n    mean: -6.0e+8\n",
      ["dynamics.mesh_stiffness.mean", "-600000000.0", "> 0"]),
     ("sweep_start_after_stop",

@@ -1,15 +1,19 @@
 """Load and validate a study configuration against the JSON schema.
 
-One validator serves both the Snakemake workflow (the ``Snakefile`` calls
-:func:`validate_config` before any rule is scheduled) and the ``geardyn`` CLI, so a
-configuration that one accepts the other accepts too.  The schema lives in
+One loader and one validator serve both the Snakemake workflow (the ``Snakefile`` calls
+:func:`workflow_config` before any rule is scheduled) and the ``geardyn`` CLI
+(:func:`load_config`), so a configuration file that one accepts the other accepts too,
+with the same values.  A config file is a whole study: what it leaves out takes the
+schema default, never a value of another file.  The schema lives in
 ``workflow/schemas/`` (one file per section, joined by ``$ref``) and is exposed to the
 package as ``geardyn/schemas``.
 
 Why not ``snakemake.utils.validate`` alone: it raises on the first error with
 jsonschema's raw text; here every error is collected and rewritten to name the key
-(dotted path), the value and what is allowed, with a hint for the YAML pitfall that
-``1e-6`` is read as a *string* (write ``1.0e-6``).  Defaults are filled the same way
+(dotted path), the value and what is allowed.  The YAML reader differs from plain
+``yaml.safe_load`` in two ways: duplicate keys are errors, and ``2.1e11`` (YAML 1.1
+reads it as a string) is a number, as in YAML 1.2.  Numbers must be finite and integer
+keys take integers only (``1.0e+300`` is not an integer).  Defaults are filled the way
 snakemake does it (``default`` of each property, recursively).
 """
 
@@ -17,6 +21,7 @@ from __future__ import annotations
 
 import copy
 import json
+import math
 import re
 from functools import lru_cache
 from importlib import resources
@@ -31,7 +36,70 @@ from referencing.jsonschema import DRAFT202012 as _DRAFT
 from .errors import ConfigError, GeardynError
 
 SCHEMA_NAME = "config.schema.yaml"
+# The study the workflow runs when no --configfile is given.
+DEFAULT_STUDY = "config/config.yaml"
 _NUMBER_LIKE = re.compile(r"^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$")
+# YAML 1.2 floats that YAML 1.1 (PyYAML) leaves as strings: an exponent without a
+# decimal point or without a sign, e.g. 2.1e11, 1e-6.
+_EXPONENT_FLOAT = re.compile(r"^[-+]?(\.[0-9]+|[0-9]+(\.[0-9]*)?)[eE][-+]?[0-9]+$")
+
+
+# libyaml's parser when PyYAML has it (several times faster); same safe constructor.
+_SafeLoader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+
+class StudyLoader(_SafeLoader):
+    """PyYAML's safe loader, with exponent floats as numbers and duplicate keys refused."""
+
+    def construct_mapping(self, node, deep=False):
+        # Own keys only: keys merged in by `<<: *anchor` may be overridden on purpose.
+        seen: dict = {}
+        for key_node, _ in node.value:
+            if key_node.tag == "tag:yaml.org,2002:merge":
+                continue
+            key = (key_node.value if isinstance(key_node, yaml.ScalarNode)
+                   else self.construct_object(key_node, deep=True))
+            if key in seen:
+                raise ConfigError(f"duplicate key {key!r} at line {key_node.start_mark.line + 1} "
+                                  f"(first at line {seen[key] + 1}); allowed: each key once "
+                                  "per mapping")
+            seen[key] = key_node.start_mark.line
+        return super().construct_mapping(node, deep=deep)
+
+
+StudyLoader.yaml_implicit_resolvers = {k: list(v) for k, v in
+                                       yaml.SafeLoader.yaml_implicit_resolvers.items()}
+StudyLoader.add_implicit_resolver("tag:yaml.org,2002:float", _EXPONENT_FLOAT,
+                                  list("-+.0123456789"))
+
+
+def read_yaml(text_or_stream, source: str) -> Any:
+    """Parse study YAML with :class:`StudyLoader`; errors name ``source``."""
+    try:
+        return yaml.load(text_or_stream, Loader=StudyLoader)  # noqa: S506 (a SafeLoader)
+    except ConfigError as exc:
+        raise ConfigError(f"{source}: {exc}") from None
+    except yaml.YAMLError as exc:
+        where = getattr(exc, "problem_mark", None)
+        line = f" at line {where.line + 1}" if where is not None else ""
+        problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
+        raise ConfigError(f"{source}: invalid YAML{line}: {problem}") from None
+
+
+def read_config_file(path: str | Path) -> dict:
+    """One study config file as a mapping (empty file = all defaults)."""
+    try:
+        with open(path, encoding="utf-8") as fh:
+            loaded = read_yaml(fh, f"config file {path}")
+    except OSError as exc:
+        raise ConfigError(f"config file {path}: cannot be read ({exc.strerror}); "
+                          "allowed: a readable YAML file") from None
+    if loaded is None:
+        return {}
+    if not isinstance(loaded, dict):
+        raise ConfigError(f"config file {path}: top level is a {type(loaded).__name__}; "
+                          "allowed: a mapping of sections")
+    return loaded
 
 
 def schema_dir() -> Path:
@@ -72,14 +140,29 @@ def _extend_with_default(validator_class):
     return validators.extend(validator_class, {"properties": set_defaults})
 
 
-_DefaultingValidator = _extend_with_default(Draft202012Validator)
+def _is_integer(checker, instance) -> bool:
+    # an int, not a float with an integral value (1.0e+300 would reach numba as a float)
+    return isinstance(instance, int) and not isinstance(instance, bool)
+
+
+def _is_number(checker, instance) -> bool:
+    # NaN passes every bound and ±inf every one-sided bound: neither is a number here
+    if isinstance(instance, bool):
+        return False
+    return isinstance(instance, int) or (isinstance(instance, float) and math.isfinite(instance))
+
+
+_TYPES = Draft202012Validator.TYPE_CHECKER.redefine_many(
+    {"integer": _is_integer, "number": _is_number})
+_DefaultingValidator = validators.extend(_extend_with_default(Draft202012Validator),
+                                         type_checker=_TYPES)
 
 
 def _describe_allowed(error) -> str:
     v, s = error.validator, error.schema
     if v == "type":
         t = s["type"]
-        kinds = {"number": "a number", "integer": "an integer", "string": "a string",
+        kinds = {"number": "a finite number", "integer": "an integer", "string": "a string",
                  "boolean": "true or false", "object": "a mapping", "array": "a list",
                  "null": "null"}
         if isinstance(t, list):
@@ -121,16 +204,8 @@ def _format_error(error) -> str:
                 f"required keys: {', '.join(error.validator_value)}")
     msg = f"key '{path}': value {error.instance!r} is not allowed; expected {_describe_allowed(error)}"
     if isinstance(error.instance, str) and _NUMBER_LIKE.match(error.instance.strip()):
-        msg += (f" (YAML reads {error.instance} as a string: write it with a decimal point, "
-                f"e.g. {_suggest_float(error.instance)})")
+        msg += " (the value is quoted: write the number without quotes)"
     return msg
-
-
-def _suggest_float(text: str) -> str:
-    m = re.match(r"^([+-]?\d+)([eE][+-]?\d+)$", text.strip())
-    if m:
-        return f"{m.group(1)}.0{m.group(2)}"
-    return text
 
 
 def validate_config(config: dict, schema_directory: Path | None = None) -> dict:
@@ -150,26 +225,80 @@ def validate_config(config: dict, schema_directory: Path | None = None) -> dict:
     return config
 
 
-def check_semantics(config: Mapping) -> None:
-    """Rules across keys that the schema cannot state (e.g. start < stop)."""
+def _scalar_schema(name: str) -> dict:
+    """Schema of one sweepable scalar (sweeps.schema.yaml, $defs/scalars)."""
+    root, registry = _schema_and_registry(str(schema_dir()))
+    scalars = registry.resolver().lookup("sweeps.schema.yaml#/$defs/scalars").contents
+    return scalars["properties"][name]
+
+
+def _sweep_problems(config: Mapping) -> list[str]:
     problems: list[str] = []
     for name, sweep in config.get("sweeps", {}).items():
         key = f"sweeps.{name}"
         if not sweep["start"] < sweep["stop"]:
             problems.append(f"key '{key}.start': value {sweep['start']!r} must be < "
                             f"'{key}.stop' = {sweep['stop']!r}")
+        # both ends inside the swept parameter's own range (Ω > 0, μ0 <= 2, b_h >= 0, ...)
+        validator = _DefaultingValidator(_scalar_schema(sweep["parameter"]))
+        for end in ("start", "stop"):
+            for err in validator.iter_errors(sweep[end]):
+                problems.append(f"key '{key}.{end}': value {sweep[end]!r} is not allowed; "
+                                f"expected {_describe_allowed(err)} (the range of "
+                                f"'{sweep['parameter']}')")
         if sweep["chunks"] > sweep["points"]:
             problems.append(f"key '{key}.chunks': value {sweep['chunks']!r} must be <= "
                             f"'{key}.points' = {sweep['points']!r}")
         if sweep["parameter"] in sweep.get("set", {}):
             problems.append(f"key '{key}.set.{sweep['parameter']}': the swept parameter "
                             f"cannot also be set to a fixed value")
+    for group in ("sweeps", "cases"):
+        taken: dict[tuple[str, str], str] = {}
+        for name, item in config.get(group, {}).items():
+            slot = (item["figure"], item["panel"])
+            if slot in taken:
+                problems.append(f"key '{group}.{name}.panel': value {item['panel']!r} is already "
+                                f"panel {slot[1]} of {slot[0]} ('{group}.{taken[slot]}'); "
+                                "allowed: a letter not used by another member of that figure")
+            taken.setdefault(slot, name)
+    return problems
+
+
+def _stage_problems(config: Mapping, pair) -> list[str]:
+    """Limits the stiffness and friction stages would otherwise hit only when they run."""
+    problems: list[str] = []
+    st = config.get("stiffness", {})
+    if "harmonics" in st and not st["harmonics"] < st["positions"] / 2:
+        problems.append(f"key 'stiffness.harmonics': value {st['harmonics']!r} must be < "
+                        f"'stiffness.positions'/2 = {st['positions'] / 2:g}; allowed: 1 ≤ l < "
+                        "positions/2 (the Fourier series of the sampled stiffness)")
+    tip = st.get("tip_relief", {})
+    if pair is not None and tip.get("amplitude", 0.0) > 0.0 \
+            and not 0.0 < tip["length"] <= 0.5 * pair.ad:
+        problems.append(f"key 'stiffness.tip_relief.length': value {tip['length']!r} m is not "
+                        f"allowed with 'stiffness.tip_relief.amplitude' = {tip['amplitude']!r}; "
+                        f"allowed: 0 < L_a ≤ AD/2 = {0.5 * pair.ad:.6g} m (half the path of "
+                        "contact)")
+    table = config.get("friction", {}).get("table", {})
+    for axis in ("slide_roll", "entrainment_speed", "load_per_width"):
+        values = table.get(axis)
+        if values is not None and any(b <= a for a, b in zip(values, values[1:])):
+            problems.append(f"key 'friction.table.{axis}': value {values!r} is not allowed; "
+                            "allowed: strictly increasing values (a table axis)")
+    return problems
+
+
+def check_semantics(config: Mapping) -> None:
+    """Rules across keys that the schema cannot state (e.g. start < stop)."""
+    problems = _sweep_problems(config)
+    pair = None
     try:
         from .geometry import GearPair
 
-        GearPair.from_config(config)
+        pair = GearPair.from_config(config)
     except GeardynError as exc:
         problems.append(str(exc))
+    problems += _stage_problems(config, pair)
     try:
         from .backlash import check_config as check_backlash
 
@@ -214,24 +343,46 @@ def check_semantics(config: Mapping) -> None:
         raise ConfigError("invalid configuration:\n  - " + "\n  - ".join(problems))
 
 
-def load_config(path: str | Path | None = None, overrides: Iterable[str] = ()) -> dict:
-    """Read a YAML config, apply ``key.path=value`` overrides, validate, return it.
+def load_config(path: str | Path | None = None, overrides: Iterable[str] = (),
+                updates: Mapping | None = None) -> dict:
+    """Read a YAML config, apply overrides, validate, return it (defaults filled).
 
-    With no path, the schema defaults alone make the configuration.
+    With no path, the schema defaults alone make the configuration.  ``updates`` is a
+    nested mapping merged in first (Snakemake's ``--config``), then each ``key.path=value``
+    of ``overrides`` (the CLI's ``--set``).
     """
-    config: dict = {}
-    if path is not None:
-        loaded = _load_yaml(Path(path))
-        if loaded is not None and not isinstance(loaded, dict):
-            raise ConfigError(f"config file {path}: top level must be a mapping")
-        config = loaded or {}
+    config = read_config_file(path) if path is not None else {}
+    if updates:
+        _merge(config, copy.deepcopy(dict(updates)))
     for item in overrides:
         set_by_path(config, item)
     return validate_config(config)
 
 
+def workflow_config(configfiles: Iterable, updates: Mapping | None = None) -> dict:
+    """The Snakefile's configuration: the one ``--configfile`` (or ``config/config.yaml``
+    when none is given) read by :func:`load_config`, ``--config`` values on top.
+
+    Snakemake's own ``configfile:`` would merge a user's file over the paper study and read
+    YAML differently; this reads it exactly as ``geardyn config --config`` does.
+    """
+    files = [str(f) for f in configfiles] or [DEFAULT_STUDY]
+    if len(files) > 1:
+        raise ConfigError(f"--configfile: {len(files)} files given ({', '.join(files)}); "
+                          "allowed: one study config file (it is complete on its own)")
+    return load_config(files[0], updates=updates)
+
+
+def _merge(base: dict, extra: Mapping) -> None:
+    for key, value in extra.items():
+        if isinstance(value, Mapping) and isinstance(base.get(key), dict):
+            _merge(base[key], value)
+        else:
+            base[key] = value
+
+
 def set_by_path(config: dict, assignment: str) -> None:
-    """Apply one ``a.b.c=value`` override; the value is parsed as YAML."""
+    """Apply one ``a.b.c=value`` override; the value is parsed as study YAML."""
     if "=" not in assignment:
         raise ConfigError(f"override {assignment!r}: expected key.path=value")
     key, raw = assignment.split("=", 1)
@@ -241,7 +392,7 @@ def set_by_path(config: dict, assignment: str) -> None:
         node = node.setdefault(p, {})
         if not isinstance(node, dict):
             raise ConfigError(f"override {assignment!r}: '{p}' is not a section")
-    node[parts[-1]] = yaml.safe_load(raw)
+    node[parts[-1]] = read_yaml(raw, f"override {assignment!r}")
 
 
 def subtree(config: Mapping, *keys: str) -> dict:
@@ -282,10 +433,18 @@ def schema_leaves(schema_directory: Path | None = None) -> list[dict]:
         out.append({"key": prefix, "type": node.get("type"), "unit": node.get("unit"),
                     "default": node.get("default"), "description": node.get("description"),
                     "has_default": "default" in node,
-                    "enum": node.get("enum")})
+                    "enum": node.get("enum"), "range": _range_text(node)})
 
     walk(root, resolver, "")
     return out
+
+
+def _range_text(node: Mapping) -> str:
+    """Bounds of a numeric leaf (of its items for a list), e.g. '> 0, <= 50'."""
+    if node.get("type") == "array" and isinstance(node.get("items"), dict):
+        node = node["items"]
+    ops = (("exclusiveMinimum", ">"), ("minimum", ">="), ("maximum", "<="), ("exclusiveMaximum", "<"))
+    return ", ".join(f"{op} {node[k]:g}" for k, op in ops if k in node)
 
 
 def keys_markdown() -> str:
@@ -296,10 +455,12 @@ def keys_markdown() -> str:
              "says otherwise; `1` = dimensionless. `*` = a name you choose (a sweep or case); "
              "`[]` = each item of a list. `config/config.yaml` is the paper study, "
              "`config/test.yaml` the same study, tiny.", "",
-             "| key | type | unit | default | description |", "|---|---|---|---|---|"]
+             "| key | type | unit | allowed | default | description |",
+             "|---|---|---|---|---|---|"]
     for leaf in schema_leaves():
         typ = leaf["type"] if not leaf["enum"] else " \\| ".join(map(str, leaf["enum"]))
         default = json.dumps(leaf["default"]) if leaf["has_default"] else "(required)"
         desc = " ".join(str(leaf["description"] or "").split()).replace("|", "\\|")
-        lines.append(f"| `{leaf['key']}` | {typ} | {leaf['unit']} | `{default}` | {desc} |")
+        lines.append(f"| `{leaf['key']}` | {typ} | {leaf['unit']} | {leaf['range']} | "
+                     f"`{default}` | {desc} |")
     return "\n".join(lines) + "\n"

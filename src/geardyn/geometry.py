@@ -145,12 +145,13 @@ class GearPair:
 
     def check(self) -> None:
         """Raise :class:`GeometryError` naming the parameter for an impossible pair."""
-        for name, z, x in (("gear.teeth_pinion", self.teeth_pinion, self.profile_shift_pinion),
-                           ("gear.teeth_gear", self.teeth_gear, self.profile_shift_gear)):
+        for name, z, x in (("pinion", self.teeth_pinion, self.profile_shift_pinion),
+                           ("gear", self.teeth_gear, self.profile_shift_gear)):
             z_min = 2.0 * (self.addendum_coefficient - x) / math.sin(self.pressure_angle) ** 2
             if z < z_min - 1e-9:
                 raise GeometryError(
-                    f"key '{name}': value {z} teeth undercuts with profile shift {x}; "
+                    f"key 'gear.teeth_{name}': value {z} teeth undercuts with "
+                    f"'gear.profile_shift_{name}' = {x}; "
                     f"allowed: at least {math.ceil(z_min - 1e-9)} teeth (or more profile shift)")
         for name, sa in (("gear.profile_shift_pinion", self.tip_thickness_pinion),
                          ("gear.profile_shift_gear", self.tip_thickness_gear)):

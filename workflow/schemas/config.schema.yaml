@@ -1,9 +1,10 @@
 $schema: "https://json-schema.org/draft/2020-12/schema"
 title: geardyn study configuration
 description: >
-  The whole study. Every physical key is in SI units (its `unit` says which). Each
-  section lives in its own file beside this one. Unknown keys are rejected. Floats in
-  exponent form need a decimal point (YAML reads 1e-6 as a string; write 1.0e-6).
+  The whole study, complete on its own: a key left out takes its default here, never a
+  value from another config file. Every physical key is in SI units (its `unit` says
+  which). Each section lives in its own file beside this one. Unknown keys, duplicate
+  keys, NaN and infinities are rejected; 2.1e11 and 2.1e+11 both read as numbers.
 type: object
 additionalProperties: false
 properties:

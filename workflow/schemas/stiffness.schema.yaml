@@ -8,7 +8,7 @@ properties:
     type: array
     minItems: 3
     maxItems: 3
-    items: {type: number, exclusiveMinimum: 0}
+    items: {type: number, exclusiveMinimum: 0, maximum: 10}
     unit: "1"
     default: [0.1, 0.5, 0.9]
     description: Loads, as fractions of the operating load, at which the deflection is fitted by Z = a + b F + c F^(2/3), eq. (29).
@@ -38,11 +38,11 @@ properties:
     description: "Fillet-foundation compliance - sainsot = Sainsot, Velex & Duverger (2004), a body clamped on its bore, including the body's torsional wind-up between bore and root circle (default: the dynamic model's bodies are rigid discs with no body-torsion spring, so the wind-up belongs in the mesh there); sainsot_rim = Sainsot minus the closed-form wind-up of that annulus (teeth and adjacent rim only, like-for-like with ISO 6336-1 c' for solid discs; docs/stiffness.md §2, §7); none = no foundation term."
   quadrature_nodes: {type: integer, minimum: 8, maximum: 400, unit: "1", default: 40, description: Gauss-Legendre nodes per tooth segment in the potential-energy integrals.}
   slices: {type: integer, minimum: 1, maximum: 100, unit: "1", default: 1, description: Independent strips across the face width in the LTCA (useful with lead crowning).}
-  lead_crowning: {type: number, minimum: 0, unit: m, default: 0.0, description: Parabolic lead crowning C_c at the face ends (separation C_c (2z/B)²).}
+  lead_crowning: {type: number, minimum: 0, maximum: 1.0e-3, unit: m, default: 0.0, description: Parabolic lead crowning C_c at the face ends (separation C_c (2z/B)²).}
   tip_relief:
     type: object
     additionalProperties: false
     default: {}
     properties:
-      amplitude: {type: number, minimum: 0, unit: m, default: 0.0, description: Linear tip relief C_a at the tip of both gears.}
-      length: {type: number, minimum: 0, unit: m, default: 0.0, description: "Length L_a of the path of contact over which the tip relief acts, from each end of AD."}
+      amplitude: {type: number, minimum: 0, maximum: 1.0e-3, unit: m, default: 0.0, description: Linear tip relief C_a at the tip of both gears.}
+      length: {type: number, minimum: 0, maximum: 0.1, unit: m, default: 0.0, description: "Length L_a of the path of contact over which the tip relief acts, from each end of AD."}
