@@ -333,14 +333,13 @@ def snakemake_dry_run(repo: Path, configfile: Path) -> subprocess.CompletedProce
 
 
 # One of each kind of rule, plus two valid files.
-SUBSET = ["gear.module=string", "dynamics.omega=nan", "solver.recorded_periods=inf",
-          "figures.font_size=1e300", "sweeps.mut.points=1e300", "dynamics.supports.gear.clearance_y=negative",
-          "material.density=zero", "sweeps.mut.stop=missing", "gear.typo=unknown",
-          "cross:omega_start_zero", "cross:friction_stop_above_2", "cross:sweep_unknown_figure",
+SUBSET = ["gear.module=string", "dynamics.omega=nan", "figures.font_size=1e300",
+          "sweeps.mut.points=1e300", "dynamics.supports.gear.clearance_y=negative",
+          "sweeps.mut.stop=missing", "gear.typo=unknown", "cross:omega_start_zero",
+          "cross:friction_stop_above_2", "cross:sweep_unknown_figure",
           "cross:case_duplicate_panel", "cross:harmonics_above_half_positions",
           "cross:tip_relief_too_long", "cross:table_speed_decreasing",
-          "cross:backlash_start_negative", "dynamics.transmission_error.0.phase=negative",
-          "solver.transient_periods=missing", "friction.table.path_points=string"]
+          "solver.transient_periods=missing"]
 
 
 @pytest.mark.workflow

@@ -15,6 +15,7 @@ import xarray as xr
 
 from geardyn import __version__
 from geardyn.archive import cf_compliance_failures
+from geardyn.errors import DatasetError
 from geardyn.io import config_of, read_dataset, solver_of, write_dataset
 
 
@@ -226,3 +227,35 @@ def test_default_command_names_the_snakemake_rule(tmp_path, monkeypatch):
     ds = read_dataset(write_dataset(sample_dataset(), tmp_path / "c.nc", title="c"))
     assert ds.attrs["command"] == ("snakemake rule sweep_chunk (sweep=fig09a, chunk=001) -> "
                                    "results/t/sweeps/fig09a/chunk001.nc")
+
+
+# ---- corrupt inputs: the data checksum in the provenance ------------------------------
+
+def test_data_checksum_is_stored_and_the_write_stays_byte_reproducible(tmp_path):
+    a = write_dataset(sample_dataset(), tmp_path / "a.nc", title="T", command="pytest")
+    b = write_dataset(sample_dataset(), tmp_path / "b.nc", title="T", command="pytest")
+    assert a.read_bytes() == b.read_bytes()
+    with netCDF4.Dataset(a) as nc:
+        digest = nc.getncattr("geardyn_data_sha256")
+    assert len(digest) == 64
+    read_dataset(a)  # verifies without complaint
+
+
+def test_truncated_dataset_names_the_file_and_what_to_do(tmp_path):
+    path = write_dataset(sample_dataset(), tmp_path / "mesh_stiffness.nc", title="T")
+    data = path.read_bytes()
+    path.write_bytes(data[: len(data) // 2])  # a copy or a write cut short
+    with pytest.raises(DatasetError) as info:
+        read_dataset(path)
+    message = str(info.value)
+    assert str(path) in message and "delete it and run the same command again" in message
+    assert "\n" not in message
+
+
+def test_changed_value_fails_the_checksum(tmp_path):
+    path = write_dataset(sample_dataset(), tmp_path / "a.nc", title="T")
+    # an uncompressed scalar (no HDF5 Fletcher-32 on it): only the data digest sees this
+    with netCDF4.Dataset(path, "a") as nc:
+        nc["mesh_stiffness_mean"][...] = 6.5e8
+    with pytest.raises(DatasetError, match=r"a\.nc does not match the data checksum"):
+        read_dataset(path)

@@ -19,3 +19,7 @@ class ConvergenceError(GeardynError, RuntimeError):
 
 class IntegrationError(GeardynError, RuntimeError):
     """A time integration diverged or produced non-finite values."""
+
+
+class DatasetError(GeardynError, OSError):
+    """A dataset cannot be read or fails its checksum; the message names the file."""

@@ -15,6 +15,11 @@ Every dataset geardyn produces goes through :func:`write_dataset`, which
   (``flag_values``, ``flag_meanings``, §3.5); :func:`read_dataset` restores the labels;
 * compresses every numeric array losslessly (zlib level 4 with byte shuffle) and adds
   HDF5 Fletcher-32 checksums, so corruption of a chunk is detected when it is read;
+* stores a SHA-256 of every variable's values (``geardyn_data_sha256``) in the
+  provenance; :func:`read_dataset` recomputes it, so a truncated or altered upstream
+  dataset stops the reading stage with one line naming the file and what to do, instead
+  of an HDF error or silently wrong data (the digest depends on the data only, so the
+  write stays byte-reproducible);
 * writes to a temporary file in the target directory, flushes it to disk (``fsync``)
   and renames it into place (``os.replace`` is atomic on POSIX), so a crash never
   leaves a partial file under the final name (a temporary left by a killed writer is
@@ -28,6 +33,7 @@ the same data and attributes.
 
 from __future__ import annotations
 
+import hashlib
 import json
 import math
 import os
@@ -44,6 +50,7 @@ import numpy as np
 import xarray as xr
 
 from . import __version__
+from .errors import DatasetError
 
 CONVENTIONS = "CF-1.11"
 PAPER_REFERENCE = (
@@ -55,6 +62,7 @@ _PACKAGES = ("numpy", "scipy", "numba", "xarray", "netCDF4", "matplotlib", "snak
 # Marks a dimension coordinate that was stored as integer flags (see module docstring).
 _LABELS_ATTR = "geardyn_labels"
 _COMPRESSION = {"zlib": True, "complevel": 4, "shuffle": True, "fletcher32": True}
+_DIGEST_ATTR = "geardyn_data_sha256"
 
 
 @lru_cache(maxsize=1)
@@ -208,6 +216,20 @@ def _umask() -> int:
     return mask
 
 
+def data_digest(ds: xr.Dataset) -> str:
+    """SHA-256 over the names, shapes and values of every variable of ``ds``, as written
+    (before :func:`read_dataset` restores string labels)."""
+    h = hashlib.sha256()
+    for name in sorted(map(str, ds.variables)):
+        values = np.asarray(ds.variables[name].values)
+        h.update(f"{name}\0{values.shape}\0".encode())
+        if values.dtype.kind in "USO":
+            h.update("\0".join(map(str, values.ravel())).encode())
+        else:
+            h.update(np.ascontiguousarray(values, dtype=values.dtype.newbyteorder("<")).tobytes())
+    return h.hexdigest()
+
+
 def write_dataset(ds: xr.Dataset, path: str | Path, *, title: str,
                   config: Mapping[str, Any] | None = None,
                   solver: Mapping[str, Any] | None = None,
@@ -261,6 +283,7 @@ def write_dataset(ds: xr.Dataset, path: str | Path, *, title: str,
         out.attrs["comment"] = comment
     if stamp:
         out.attrs["date_created"] = stamp
+    out.attrs[_DIGEST_ATTR] = data_digest(out)
 
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".part", dir=path.parent)
     os.close(fd)
@@ -290,10 +313,23 @@ def read_dataset(path: str | Path) -> xr.Dataset:
     """Open a geardyn dataset fully into memory (the file is closed on return).
 
     String dimension coordinates stored as CF flags by :func:`write_dataset` come back
-    as their labels.
+    as their labels.  A file that does not open or whose data no longer match the digest
+    in its provenance raises :class:`DatasetError` naming it (delete it and rerun).
     """
-    with xr.open_dataset(path, engine="netcdf4") as ds:
-        return _decode_string_dims(ds.load())
+    advice = "it is truncated or corrupt: delete it and run the same command again"
+    try:
+        with xr.open_dataset(path, engine="netcdf4") as ds:
+            ds = ds.load()
+    except FileNotFoundError:
+        raise
+    except (OSError, RuntimeError, ValueError, KeyError) as exc:
+        reason = " ".join(str(exc).split())[:200] or type(exc).__name__
+        raise DatasetError(f"dataset {path} cannot be read ({reason}); {advice}") from None
+    stored = ds.attrs.get(_DIGEST_ATTR)
+    if stored is not None and stored != data_digest(ds):
+        raise DatasetError(f"dataset {path} does not match the data checksum in its "
+                           f"provenance ({_DIGEST_ATTR}); {advice}")
+    return _decode_string_dims(ds)
 
 
 def config_of(ds: xr.Dataset) -> dict:

@@ -1,4 +1,4 @@
-"""Session-shared workflow runs for tests/workflow (issue 10).
+"""Session-shared workflow runs for tests/workflow.
 
 Every run happens in ONE temporary copy of the repository (tracked plus untracked,
 not-ignored files of the working tree; never ``results/`` of the main tree), under
@@ -10,7 +10,8 @@ their outputs.  Runs are started lazily, at most once per session:
 * ``serial_run``     one sweep's bifurcation dataset and one trajectory again, with
   ``--cores 1`` (determinism: a second run, and 1 core against 2);
 * ``resumed_run``    that sweep with ``--cores 1``, SIGKILLed in the middle of the sweep
-  (one chunk finished, the next one running), then rerun (interruption).
+  (one chunk finished, the next one running), then resumed with the documented command
+  (``scripts/snakemake.sh`` and the same arguments: stale lock, incomplete files).
 
 The second and third runs are limited to one sweep (and one case) to keep the whole of
 tests/workflow within a few minutes on two shared cores; ``Study.subset`` names them.
@@ -159,7 +160,8 @@ def _stamp(path: Path) -> tuple[int, int]:
 def resumed_run(workflow_repo, study, reference_run) -> Interruption:
     """results/killed: the datasets with `--cores 1`, killed (SIGKILL to the whole process
     group: snakemake and its running job) as soon as the first sweep chunk exists while
-    others are still missing, then `--unlock` and a rerun with `--rerun-incomplete`."""
+    others are still missing, then resumed by `bash scripts/snakemake.sh` with the same
+    arguments (no manual --unlock or --rerun-incomplete)."""
     if study.subset_sweep is None:
         pytest.skip("config/test.yaml needs a sweep with >= 2 chunks to interrupt one")
     run = "killed"
@@ -210,10 +212,15 @@ def resumed_run(workflow_repo, study, reference_run) -> Interruption:
             read_dataset(p)
         except Exception as exc:  # noqa: BLE001 - any failure to open is the finding
             record.unreadable.append(f"{p.relative_to(workflow_repo)}: {exc}")
-    run_snakemake(workflow_repo, "--unlock", run=run, cores=1)
+    # what a resume will do (--nolock: the killed run's lock is still there)
     summary = run_snakemake(workflow_repo, *targets, "--rerun-incomplete", "--summary",
-                            run=run, cores=1)
+                            "--nolock", run=run, cores=1)
     record.planned_after_kill = summary.stdout
-    rerun = run_snakemake(workflow_repo, *targets, "--rerun-incomplete", run=run, cores=1)
+    # the documented resume: the same command through scripts/snakemake.sh, nothing else
+    rerun = subprocess.run(["bash", "scripts/snakemake.sh",
+                            *snakemake_cmd(*targets, run=run, cores=1)[1:]],
+                           cwd=workflow_repo, capture_output=True, text=True, timeout=TIMEOUT,
+                           env=copy_env(workflow_repo))
     record.rerun_log = rerun.stdout + rerun.stderr
+    assert rerun.returncode == 0, record.rerun_log[-4000:]
     return record

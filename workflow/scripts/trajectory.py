@@ -4,8 +4,9 @@ from geardyn.dynamics.sweep import point, trajectory_dataset
 from geardyn.io import read_named, write_dataset
 from geardyn.logs import log_to
 
-with log_to(snakemake.log[0]):
+with log_to(snakemake.log[0]) as log:
     config, case = dict(snakemake.params.model), snakemake.params.case
+    log.info("case %s: %s", snakemake.wildcards.case, case["set"])
     stiffness, friction = read_named(snakemake.input, "mesh_stiffness", "friction_table")
     model, res = point(config, case["set"], stiffness, record_trajectory=True,
                        friction_table=friction)

@@ -20,6 +20,8 @@ by the batched kernel: one batch entry per chain, never consecutive values of on
 from __future__ import annotations
 
 import json
+import logging
+import time
 from typing import Mapping, Sequence
 
 import numpy as np
@@ -30,6 +32,7 @@ from .parameters import SCALAR_PARAMETERS, STATE_LONG_NAMES, STATE_NAMES, GearMo
 from .simulate import Integrator
 
 DIRECTIONS = ("up", "down")
+log = logging.getLogger(__name__)
 
 
 def sweep_values(sweep: Mapping) -> np.ndarray:
@@ -71,6 +74,10 @@ def run_chains(base: GearModel, parameter: str, chains: Sequence[Sequence[float]
     pad = [length - len(c) for c in chains]
     state = None
     out = [[] for _ in chains]
+    log.info("%d values of %s in %d chain(s), %d + %d mesh periods each; the first value "
+             "compiles the numba kernel unless its cache is current (can take minutes)",
+             length, parameter, len(chains), n_t, n_r)
+    started = time.monotonic()
     for step in range(length):
         models = [base.with_scalar(parameter, padded[c][step]) for c in range(len(chains))]
         if state is None:
@@ -78,6 +85,17 @@ def run_chains(base: GearModel, parameter: str, chains: Sequence[Sequence[float]
         res = integ.run(models, state, n_t, n_r, record_trajectory,
                         lyapunov=bool(solver.get("lyapunov", True)))
         state = res.state
+        elapsed = time.monotonic() - started
+        if step == 0:
+            first = elapsed
+            log.info("value 1/%d done in %.1f s (kernel compiled or loaded from cache)",
+                     length, elapsed)
+        else:
+            # the ETA leaves out the first value, which carries the compilation
+            eta = (elapsed - first) / step * (length - step - 1)
+            log.info("value %d/%d done (%s = %s), elapsed %.1f s, ETA %.0f s", step + 1,
+                     length, parameter, ", ".join(f"{c[step]:.6g}" for c in padded), elapsed,
+                     eta)
         for c in range(len(chains)):
             if res.status[c] != kernel.STATUS_OK:  # restart the chain after divergence
                 state[c] = models[c].static_equilibrium()

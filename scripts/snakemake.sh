@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Run snakemake so that the same command also resumes an interrupted run (as the SLURM
+# profile does): --rerun-incomplete reruns the jobs a kill left incomplete, and a stale
+# lock (left by a killed snakemake) is removed first, but only when no snakemake is
+# running in this directory (a live run's lock is never touched).
+# Usage: bash scripts/snakemake.sh [targets] [snakemake options], e.g.
+#   bash scripts/snakemake.sh fig09 --cores 2 --configfile config/test.yaml
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$root"
+snakemake_running_here() {
+    local pid
+    for pid in $(pgrep -f '(^|/)snakemake( |$)' || true); do
+        [[ $pid != "$$" && "$(readlink "/proc/$pid/cwd" 2>/dev/null)" == "$root" ]] && return 0
+    done
+    return 1
+}
+if compgen -G ".snakemake/locks/*" >/dev/null; then
+    if snakemake_running_here; then
+        echo "snakemake.sh: another snakemake is running in $root; wait for it to finish" >&2
+        exit 1
+    fi
+    echo "snakemake.sh: removing the stale lock of an interrupted run" >&2
+    snakemake --unlock "$@" >/dev/null
+fi
+exec snakemake --rerun-incomplete "$@"
