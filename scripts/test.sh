@@ -1,15 +1,32 @@
 #!/usr/bin/env bash
 # Run the whole test suite: the pinned environment (.venv), the system packages the
-# workflow tests need (SLURM + munge for the cluster test, Chromium for the report test;
-# installed with apt-get when running as root and missing), then pytest.
+# workflow tests need, then pytest (-k, -x and other pytest options pass through).
+#
+# System packages (Debian/Ubuntu, installed with apt-get only when running as root and
+# missing):
+#   slurm-wlm, munge  the private single-node SLURM cluster of tests/workflow/test_slurm.py
+#                     (scripts/install-system-deps.sh)
+#   chromium          headless browser that opens the HTML report in
+#                     tests/workflow/test_figures_report.py (scripts/install-report-deps.sh)
+# GEARDYN_SKIP_SYSTEM_DEPS=1 installs nothing; the tests that need a missing package then
+# skip, each saying which package and why.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 bash scripts/bootstrap.sh
-if [[ $(id -u) -eq 0 ]]; then
-    command -v slurmctld >/dev/null && command -v munged >/dev/null || bash scripts/install-system-deps.sh
-    if [[ -f scripts/install-report-deps.sh ]]; then
-        command -v chromium >/dev/null || bash scripts/install-report-deps.sh
+if [[ ${GEARDYN_SKIP_SYSTEM_DEPS:-0} == 1 ]]; then
+    echo "test.sh: GEARDYN_SKIP_SYSTEM_DEPS=1: installing no system packages; the SLURM" \
+         "and report-browser tests skip if theirs are missing" >&2
+elif [[ $(id -u) -eq 0 ]]; then
+    if ! { command -v slurmctld && command -v munged; } >/dev/null; then
+        echo "test.sh: installing slurm-wlm and munge with apt-get (the SLURM test's private" \
+             "cluster); set GEARDYN_SKIP_SYSTEM_DEPS=1 to skip that test instead" >&2
+        bash scripts/install-system-deps.sh
+    fi
+    if ! command -v chromium >/dev/null; then
+        echo "test.sh: installing chromium with apt-get (the report test's headless browser);" \
+             "set GEARDYN_SKIP_SYSTEM_DEPS=1 to skip that test instead" >&2
+        bash scripts/install-report-deps.sh
     fi
 fi
 export PATH="$root/.venv/bin:$PATH"

@@ -4,14 +4,17 @@ Layout of ``results/{run}/archive/`` (built by ``snakemake archive`` or ``geardy
 archive``)::
 
     SHA256SUMS            one "<sha256>  <path>" line per file (``sha256sum -c`` format)
-    MANIFEST.json         run name, geardyn version, git commit, file sizes
+    MANIFEST.json         run name, geardyn version, git commit, file sizes and
+                          SHA-256s, and a SHA-256 of itself (``manifest_sha256``)
     config.yaml           the resolved configuration (defaults filled)
     envs/requirements.txt the pinned environment (copied when the project has it)
     environment.txt       the packages actually installed where the archive was built
     <run-relative paths>  intermediate/*.nc, datasets/*.nc, figures/*, tables/*, ...
 
 :func:`verify_archive` (``geardyn verify-archive DIR``) recomputes every checksum and
-names each file that changed, disappeared or was added.  :func:`cf_compliance_failures`
+names each file that changed, disappeared or was added; a line of ``SHA256SUMS`` that
+no longer matches a file which still matches the (intact) manifest blames
+``SHA256SUMS``, not the file.  :func:`cf_compliance_failures`
 runs the IOOS compliance-checker (CF-1.11) on a NetCDF file, offline, with the
 standard-name table packaged with the checker.
 """
@@ -37,6 +40,7 @@ from .io import git_commit
 
 SUMS = "SHA256SUMS"
 MANIFEST = "MANIFEST.json"
+_SELF = "manifest_sha256"
 # Written by Snakemake into every directory() output after the job; not archive content.
 IGNORED = {".snakemake_timestamp"}
 # Products of a run that an archive made from a run directory collects (sweep chunks
@@ -118,9 +122,10 @@ def build_archive(dest: str | Path, files: Mapping[str, str | Path], *, config: 
             "git_commit": git_commit(),
             "command": command if command is not None else " ".join(sys.argv),
             "files": {name: (tmp / name).stat().st_size for name in listed},
+            "sha256": {name: sha256(tmp / name) for name in listed},
         }
-        (tmp / MANIFEST).write_text(json.dumps(manifest, indent=2, sort_keys=True) + "\n",
-                                    encoding="utf-8")
+        manifest[_SELF] = hashlib.sha256(_manifest_text(manifest).encode()).hexdigest()
+        (tmp / MANIFEST).write_text(_manifest_text(manifest), encoding="utf-8")
         listed = sorted([*listed, MANIFEST])
         (tmp / SUMS).write_text("".join(f"{sha256(tmp / n)}  {n}\n" for n in listed),
                                 encoding="utf-8")
@@ -133,6 +138,22 @@ def build_archive(dest: str | Path, files: Mapping[str, str | Path], *, config: 
         shutil.rmtree(tmp, ignore_errors=True)
         raise
     return dest
+
+
+def _manifest_text(manifest: Mapping) -> str:
+    return json.dumps(manifest, indent=2, sort_keys=True) + "\n"
+
+
+def _intact_manifest(path: Path) -> dict | None:
+    """The manifest if its bytes are exactly as written (its own SHA-256 matches)."""
+    try:
+        text = path.read_text(encoding="utf-8")
+        manifest = json.loads(text)
+        rest = {k: v for k, v in manifest.items() if k != _SELF}
+    except (OSError, ValueError, AttributeError):
+        return None
+    digest = hashlib.sha256(_manifest_text(rest).encode()).hexdigest()
+    return manifest if text == _manifest_text(manifest) and manifest.get(_SELF) == digest else None
 
 
 def run_files(run_dir: str | Path, patterns: Iterable[str] = RUN_PATTERNS) -> dict[str, Path]:
@@ -156,13 +177,18 @@ class Verification:
     missing: list[str] = field(default_factory=list)
     extra: list[str] = field(default_factory=list)
     malformed: list[str] = field(default_factory=list)
+    # files whose SHA256SUMS line changed (the file itself matches the intact manifest)
+    wrong_sums: list[str] = field(default_factory=list)
 
     @property
     def ok(self) -> bool:
-        return not (self.changed or self.missing or self.extra or self.malformed)
+        return not (self.changed or self.missing or self.extra or self.malformed
+                    or self.wrong_sums)
 
     def lines(self) -> list[str]:
-        out = [f"CHANGED  {n}" for n in self.changed]
+        out = [f"CHANGED  {SUMS} (its line for {n} no longer matches that file, which "
+               f"matches {MANIFEST})" for n in self.wrong_sums]
+        out += [f"CHANGED  {n}" for n in self.changed]
         out += [f"MISSING  {n}" for n in self.missing]
         out += [f"EXTRA    {n} (not listed in {SUMS})" for n in self.extra]
         out += [f"MALFORMED {SUMS} line: {n}" for n in self.malformed]
@@ -199,14 +225,22 @@ def verify_archive(directory: str | Path) -> Verification:
                            f"'snakemake archive' or 'geardyn archive'")
     sums, bad = read_sums(sums_file)
     result = Verification(directory, malformed=bad)
+    manifest = _intact_manifest(directory / MANIFEST)
+    recorded = dict(manifest.get("sha256", {})) if manifest else {}
+    if manifest:
+        recorded[MANIFEST] = sha256(directory / MANIFEST)
     for name, digest in sorted(sums.items()):
         p = directory / name
         if not p.is_file():
             result.missing.append(name)
-        elif sha256(p) != digest:
-            result.changed.append(name)
-        else:
+            continue
+        actual = sha256(p)
+        if actual == digest:
             result.verified.append(name)
+        elif recorded.get(name) == actual:
+            result.wrong_sums.append(name)
+        else:
+            result.changed.append(name)
     present = {p.relative_to(directory).as_posix() for p in directory.rglob("*") if p.is_file()}
     result.extra = sorted(present - set(sums) - {SUMS} - IGNORED)
     return result

@@ -206,6 +206,9 @@ def _chromium() -> str:
         if shutil.which(name):
             return shutil.which(name)
     script = REPO / "scripts" / "install-report-deps.sh"
+    if os.environ.get("GEARDYN_SKIP_SYSTEM_DEPS") == "1":
+        pytest.skip("chromium not installed and GEARDYN_SKIP_SYSTEM_DEPS=1 forbids installing "
+                    f"it: unset it, or run `sudo bash {script}`")
     if os.geteuid() != 0:
         pytest.skip(f"chromium not installed and not root: run `sudo bash {script}`")
     proc = subprocess.run(["bash", str(script)], capture_output=True, text=True, timeout=900)

@@ -48,10 +48,17 @@ def _edited(repo, edit) -> str:
     return "config/edited.yaml"
 
 
+# pip (envs/requirements.txt) is the one software route, so no rule has a conda: or
+# container: directive; that lint is expected, any other is a failure.
+NO_CONDA_LINT = "Specify a conda environment or container for each rule."
+
+
 def test_lint_passes():
     proc = subprocess.run([str(BIN / "snakemake"), "--lint"], cwd=REPO, capture_output=True,
                           text=True, timeout=300)
-    assert proc.returncode == 0, proc.stdout[-4000:] + proc.stderr[-2000:]
+    output = proc.stdout + proc.stderr
+    lints = set(re.findall(r"^\s+\* (.+?):$", output, flags=re.M))
+    assert proc.returncode == 0 or lints == {NO_CONDA_LINT}, output[-4000:]
 
 
 @pytest.mark.parametrize("configfile", ["config/config.yaml", "config/test.yaml"])

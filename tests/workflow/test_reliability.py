@@ -81,6 +81,33 @@ def test_archive_round_trip_and_tamper_detection(tmp_path, capsys):
     assert "EXTRA    notes.txt" in out and "FAILED" in out
 
 
+def _flip_digit(line: str) -> str:
+    return ("1" if line[0] != "1" else "2") + line[1:]
+
+
+@pytest.mark.parametrize("member", ["tables/table1.csv", "MANIFEST.json"])
+def test_a_changed_digit_in_sha256sums_blames_sha256sums(tmp_path, capsys, member):
+    run = _small_run(tmp_path)
+    arch = build_archive(run / "archive", run_files(run), config={"run": "unit"})
+    lines = (arch / SUMS).read_text().splitlines(keepends=True)
+    lines = [_flip_digit(x) if x.rstrip("\n").endswith(f"  {member}") else x for x in lines]
+    (arch / SUMS).write_text("".join(lines))
+    result = verify_archive(arch)
+    assert (result.wrong_sums, result.changed) == ([member], [])
+    assert geardyn_main(["verify-archive", str(arch)]) == 1
+    out = capsys.readouterr().out
+    assert f"CHANGED  {SUMS} (its line for {member}" in out and f"CHANGED  {member}\n" not in out
+
+
+def test_an_edited_manifest_is_blamed_itself(tmp_path):
+    run = _small_run(tmp_path)
+    arch = build_archive(run / "archive", run_files(run), config={"run": "unit"})
+    path = arch / "MANIFEST.json"
+    path.write_text(path.read_text().replace('"run": "unit"', '"run": "unjt"'))
+    result = verify_archive(arch)
+    assert (result.changed, result.wrong_sums) == (["MANIFEST.json"], [])
+
+
 def test_archive_is_sha256sum_compatible(tmp_path):
     """`sha256sum -c SHA256SUMS` (GNU coreutils) accepts the archive as written."""
     if shutil.which("sha256sum") is None:

@@ -64,6 +64,10 @@ def _ensure_slurm_installed() -> None:
     """Install slurm-wlm + munge if absent; skip (with the reason) if that is impossible."""
     if not _missing_tools():
         return
+    if os.environ.get("GEARDYN_SKIP_SYSTEM_DEPS") == "1":
+        pytest.skip(f"SLURM not installed (missing {', '.join(_missing_tools())}) and "
+                    "GEARDYN_SKIP_SYSTEM_DEPS=1 forbids installing it: unset it, or run "
+                    f"{INSTALL.relative_to(REPO)} as root")
     if os.geteuid() != 0 or shutil.which("apt-get") is None:
         pytest.skip(f"SLURM not installed (missing {', '.join(_missing_tools())}) and not "
                     f"installable here (needs root and apt-get): run {INSTALL.relative_to(REPO)}")

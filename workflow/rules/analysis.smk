@@ -21,8 +21,6 @@ rule regimes:
     resources:
         mem_mb=1000,
         runtime=5,
-    conda:
-        CONDA_ENV
     script:
         "../scripts/regimes.py"
 

@@ -22,7 +22,5 @@ rule archive:
     resources:
         mem_mb=500,
         runtime=10,
-    conda:
-        CONDA_ENV
     script:
         "../scripts/archive.py"

@@ -15,8 +15,6 @@ rule fractal_backlash:
     resources:
         mem_mb=500,
         runtime=5,
-    conda:
-        CONDA_ENV
     script:
         "../scripts/fractal_backlash.py"
 
@@ -38,8 +36,6 @@ rule table1:
     resources:
         mem_mb=300,
         runtime=5,
-    conda:
-        CONDA_ENV
     script:
         "../scripts/table1.py"
 
@@ -62,8 +58,6 @@ rule fig03:
     resources:
         mem_mb=500,
         runtime=5,
-    conda:
-        CONDA_ENV
     script:
         "../scripts/fig03.py"
 

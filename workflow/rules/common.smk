@@ -7,8 +7,6 @@ import geardyn
 from geardyn.config import subtree
 
 RUN = config["run"]
-# The conda environment of every rule (used with --software-deployment-method conda).
-CONDA_ENV = "../../envs/environment.yaml"
 OUT = f"results/{RUN}"
 _LOCAL = Path(workflow.basedir) / "src" / "geardyn"
 # Digest the package source that ships with this workflow (else the installed one).

@@ -22,8 +22,6 @@ rule sweep_chunk:
     resources:
         mem_mb=1000,
         runtime=30,
-    conda:
-        CONDA_ENV
     script:
         "../scripts/sweep_chunk.py"
 
@@ -51,8 +49,6 @@ rule analyse_chunk:
     resources:
         mem_mb=2000,
         runtime=30,
-    conda:
-        CONDA_ENV
     script:
         "../scripts/analyse_chunk.py"
 
@@ -74,8 +70,6 @@ rule assemble_sweep:
     resources:
         mem_mb=1000,
         runtime=10,
-    conda:
-        CONDA_ENV
     script:
         "../scripts/assemble_sweep.py"
 
@@ -99,8 +93,6 @@ rule trajectory:
     resources:
         mem_mb=1000,
         runtime=10,
-    conda:
-        CONDA_ENV
     script:
         "../scripts/trajectory.py"
 

@@ -25,8 +25,6 @@ for _fig in ("fig09", "fig11", "fig13"):
         resources:
             mem_mb=1500,
             runtime=10,
-        conda:
-            CONDA_ENV
         script:
             "../scripts/fig_bifurcation.py"
 
@@ -57,8 +55,6 @@ for _fig in ("fig10", "fig12", "fig14"):
         resources:
             mem_mb=1500,
             runtime=10,
-        conda:
-            CONDA_ENV
         script:
             "../scripts/fig_panels.py"
 

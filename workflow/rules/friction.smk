@@ -17,8 +17,6 @@ rule friction_table:
     resources:
         mem_mb=1000,
         runtime=10,
-    conda:
-        CONDA_ENV
     script:
         "../scripts/friction_table.py"
 
@@ -41,8 +39,6 @@ rule fig06:
     resources:
         mem_mb=500,
         runtime=5,
-    conda:
-        CONDA_ENV
     script:
         "../scripts/fig06.py"
 

@@ -17,8 +17,6 @@ rule mesh_stiffness:
     resources:
         mem_mb=500,
         runtime=5,
-    conda:
-        CONDA_ENV
     script:
         "../scripts/mesh_stiffness.py"
 
@@ -41,8 +39,6 @@ rule fig08:
     resources:
         mem_mb=500,
         runtime=5,
-    conda:
-        CONDA_ENV
     script:
         "../scripts/fig08.py"
 
