@@ -352,7 +352,8 @@ def _run_verify(args) -> int:
     if args.json:
         print_json({"ok": ok, "verified": len(result.verified), "changed": result.changed,
                     "missing": result.missing, "extra": result.extra,
-                    "malformed": result.malformed, "cf_failures": cf})
+                    "malformed": result.malformed, "wrong_sums_lines": result.wrong_sums,
+                    "cf_failures": cf})
     else:
         for line in result.lines():
             print(line)
@@ -360,7 +361,7 @@ def _run_verify(args) -> int:
             for f in fails:
                 print(f"CF       {name}: {f}")
         print(f"{'OK' if ok else 'FAILED'}: {len(result.verified)} of "
-              f"{len(result.verified) + len(result.changed) + len(result.missing)} listed "
+              f"{len(result.verified) + len(result.changed) + len(result.missing) + len(result.wrong_sums)} listed "
               f"files verified in {args.directory}")
     return 0 if ok else 1
 
