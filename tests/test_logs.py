@@ -43,6 +43,7 @@ def test_font_subsetting_chatter_stays_out_of_the_log(tmp_path):
     path = tmp_path / "fig.log"
     with log_to(path):
         logging.getLogger("fontTools.subset").info("Glyph names: ['A', 'B']")
+        logging.getLogger("fontTools.ttLib").warning("'created' timestamp seems very low")
         logging.getLogger("geardyn.plotting").info("panel a drawn")
     text = path.read_text()
-    assert "Glyph names" not in text and "panel a drawn" in text
+    assert "fontTools" not in text and "panel a drawn" in text

@@ -17,8 +17,9 @@ from pathlib import Path
 from .errors import GeardynError
 from .io import default_command
 
-# Loggers whose INFO records say nothing about the study.
-_QUIET = ("fontTools", "matplotlib")
+# Levels of loggers whose records say nothing about the study: fontTools notes every
+# font it subsets for a PDF (INFO) and the reproducible zero font timestamps (WARNING).
+_QUIET = {"fontTools": logging.ERROR, "matplotlib": logging.WARNING}
 
 
 @contextlib.contextmanager
@@ -36,8 +37,8 @@ def log_to(path: str | Path | None):
         root = logging.getLogger()
         root.addHandler(handler)
         root.setLevel(logging.INFO)
-        for name in _QUIET:
-            logging.getLogger(name).setLevel(logging.WARNING)
+        for name, level in _QUIET.items():
+            logging.getLogger(name).setLevel(level)
         name, started = default_command(), time.monotonic()
         log.info("%s: started", name)
         try:
