@@ -5,7 +5,7 @@ One loader and one validator serve both the Snakemake workflow (the ``Snakefile`
 (:func:`load_config`), so a configuration file that one accepts the other accepts too,
 with the same values.  A config file is a whole study: what it leaves out takes the
 schema default, never a value of another file.  The schema lives in
-``workflow/schemas/`` (one file per section, joined by ``$ref``) and is exposed to the
+``src/geardyn/schemas/`` (one file per section, joined by ``$ref``) and is exposed to the
 package as ``geardyn/schemas``.
 
 Why not ``snakemake.utils.validate`` alone: it raises on the first error with
@@ -450,7 +450,7 @@ def _range_text(node: Mapping) -> str:
 def keys_markdown() -> str:
     """config/README.md: every key with its type, unit, default and description."""
     lines = ["# Configuration keys", "",
-             "Generated from `workflow/schemas/*.schema.yaml` by `geardyn config --keys`; "
+             "Generated from `src/geardyn/schemas/*.schema.yaml` by `geardyn config --keys`; "
              "`tests/test_config_schema.py` checks it is current. SI units unless the unit "
              "says otherwise; `1` = dimensionless. `*` = a name you choose (a sweep or case); "
              "`[]` = each item of a list. `config/config.yaml` is the paper study, "

@@ -1,4 +1,4 @@
-"""The pipeline backbone (issue 2): lint, dry runs, end-to-end run, rerun granularity.
+"""The pipeline backbone: lint, dry runs, end-to-end run, rerun granularity.
 
 Rerun granularity is proven on the shared reference run (``reference_run``: everything of
 config/test.yaml already built in a temporary repository copy): each test writes an
@@ -76,6 +76,15 @@ def test_dry_run_builds_the_dag(configfile):
     assert FIGURES <= set(jobs)
 
 
+def test_targets_before_configfile_are_kept():
+    """The documented order (README): targets first, then --configfile."""
+    proc = subprocess.run([str(BIN / "snakemake"), "-n", "archive", "--cores", "1",
+                           "--configfile", "config/test.yaml", "--config", "run=dryrun_check"],
+                          cwd=REPO, capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    assert _jobs(proc.stdout + proc.stderr).get("archive") == 1
+
+
 def test_end_to_end_products_exist(reference_run):
     for fig in FIGURES:
         assert list((reference_run / "figures").glob(f"{fig}_*.png")), fig
@@ -108,6 +117,19 @@ def test_editing_the_analysis_reruns_the_analyses_not_the_integrations(reference
     n_chunks = sum(study.config["sweeps"][s]["chunks"] for s in study.sweeps)
     assert jobs == {"analyse_chunk": n_chunks, "assemble_sweep": len(study.sweeps),
                     "regimes": 1, **{f: 1 for f in ("fig09", "fig11", "fig13")}, "all": 1}
+
+
+def test_relabelling_a_panel_reruns_no_integration(reference_run, workflow_repo):
+    """Figure labels are not params of the integration rules: moving a sweep and a case
+    to another panel letter reruns the assembly (which carries the labels), the tables
+    and the two figures, never a chunk, an analysis or a trajectory."""
+    def edit(cfg):
+        cfg["sweeps"]["fig09b"]["panel"] = "z"
+        cfg["cases"][next(iter(cfg["cases"]))]["panel"] = "z"
+    cfg = yaml.safe_load((workflow_repo / "config/test.yaml").read_text())
+    figure = cfg["cases"][next(iter(cfg["cases"]))]["figure"]
+    jobs = _dry(workflow_repo, _edited(workflow_repo, edit))
+    assert jobs == {"assemble_sweep": 1, "regimes": 1, "fig09": 1, figure: 1, "all": 1}
 
 
 def test_editing_the_lubricant_reruns_the_friction_table_and_fig06(reference_run, workflow_repo):
