@@ -27,7 +27,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable, Iterable, Mapping
 
-from .errors import ConfigError, GeardynError
+from .errors import ConfigError, DatasetError, GeardynError
 
 PACKAGE = "geardyn"
 PACKAGE_DIR = Path(__file__).resolve().parent
@@ -155,6 +155,8 @@ def open_input(path: str | Path, what: str):
                            "geardyn")
     try:
         return read_dataset(p)
+    except DatasetError:
+        raise   # names the file and what to do already
     except (OSError, ValueError) as exc:
         raise GeardynError(f"{what} {p}: not a readable NetCDF dataset ({exc}); rebuild it or "
                            "remove it") from None
