@@ -4,6 +4,8 @@ from snakemake.utils import min_version
 min_version("9.11")
 
 
+import sys
+
 from geardyn.config import workflow_config
 from geardyn.errors import ConfigError
 
@@ -15,7 +17,7 @@ try:
     _study = workflow_config(workflow.overwrite_configfiles,
                              workflow.config_settings.overwrite_config)
 except ConfigError as _exc:
-    raise WorkflowError(str(_exc)) from None
+    sys.exit(f"Error: {_exc}")
 config.clear()
 config.update(_study)
 

@@ -357,6 +357,8 @@ def test_snakemake_dry_run_agrees_on_a_subset(repo_copy, tmp_path):
             failures.append(f"{case_id}: snakemake exit {proc.returncode}, loader: {message!r}")
         elif resolved is None and (key not in output or "invalid configuration" not in output):
             failures.append(f"{case_id}: snakemake output does not name {key!r}:\n{output[-800:]}")
+        elif resolved is None and ("Traceback" in output or 'File "' in output):
+            failures.append(f"{case_id}: snakemake shows a traceback:\n{output[-800:]}")
     assert not failures, "\n".join(failures)
 
 
