@@ -15,11 +15,8 @@ snakemake_running_here() {
     done
     return 1
 }
-if compgen -G ".snakemake/locks/*" >/dev/null; then
-    if snakemake_running_here; then
-        echo "snakemake.sh: another snakemake is running in $root; wait for it to finish" >&2
-        exit 1
-    fi
+# A live run's lock stays: snakemake itself then refuses overlapping outputs.
+if compgen -G ".snakemake/locks/*" >/dev/null && ! snakemake_running_here; then
     echo "snakemake.sh: removing the stale lock of an interrupted run" >&2
     snakemake --unlock "$@" >/dev/null
 fi
