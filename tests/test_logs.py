@@ -20,7 +20,8 @@ def test_a_stage_log_says_when_it_started_and_how_long_it_took(tmp_path):
 
 def test_a_geardyn_error_ends_the_stage_with_one_line_and_no_traceback(tmp_path):
     path = tmp_path / "stage.log"
-    message = "dataset up.nc cannot be read (HDF error); delete it and run the same command again"
+    message = ("dataset up.nc is not a readable NetCDF dataset (HDF error); it is truncated or "
+               "corrupt: delete it and run the same command again")
     with pytest.raises(SystemExit) as info:
         with log_to(path):
             raise DatasetError(message)

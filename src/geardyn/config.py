@@ -73,6 +73,15 @@ StudyLoader.add_implicit_resolver("tag:yaml.org,2002:float", _EXPONENT_FLOAT,
                                   list("-+.0123456789"))
 
 
+class YAMLSyntaxError(ConfigError, yaml.YAMLError):
+    """Invalid YAML, as a one-line ConfigError that is also a ``yaml.YAMLError`` (with its
+    ``problem`` and ``problem_mark``), so a caller may word it for its own option."""
+
+    def __init__(self, message: str, problem: str, problem_mark):
+        super().__init__(message)
+        self.problem, self.problem_mark = problem, problem_mark
+
+
 def read_yaml(text_or_stream, source: str) -> Any:
     """Parse study YAML with :class:`StudyLoader`; errors name ``source``."""
     try:
@@ -83,7 +92,8 @@ def read_yaml(text_or_stream, source: str) -> Any:
         where = getattr(exc, "problem_mark", None)
         line = f" at line {where.line + 1}" if where is not None else ""
         problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
-        raise ConfigError(f"{source}: invalid YAML{line}: {problem}") from None
+        raise YAMLSyntaxError(f"{source}: invalid YAML{line}: {problem}", problem,
+                              where) from None
 
 
 def read_config_file(path: str | Path) -> dict:

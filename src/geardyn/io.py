@@ -324,7 +324,8 @@ def read_dataset(path: str | Path) -> xr.Dataset:
         raise
     except (OSError, RuntimeError, ValueError, KeyError) as exc:
         reason = " ".join(str(exc).split())[:200] or type(exc).__name__
-        raise DatasetError(f"dataset {path} cannot be read ({reason}); {advice}") from None
+        raise DatasetError(f"dataset {path} is not a readable NetCDF dataset ({reason}); "
+                           f"{advice}") from None
     stored = ds.attrs.get(_DIGEST_ATTR)
     if stored is not None and stored != data_digest(ds):
         raise DatasetError(f"dataset {path} does not match the data checksum in its "

@@ -155,8 +155,8 @@ def open_input(path: str | Path, what: str):
                            "geardyn")
     try:
         return read_dataset(p)
-    except DatasetError:
-        raise   # names the file and what to do already
+    except DatasetError as exc:   # names the file and what to do already
+        raise DatasetError(f"{what}: {exc}") from None
     except (OSError, ValueError) as exc:
         raise GeardynError(f"{what} {p}: not a readable NetCDF dataset ({exc}); rebuild it or "
                            "remove it") from None
