@@ -5,6 +5,8 @@
 # Options go to snakemake (e.g. --cores 8, --profile workflow/profiles/slurm); targets
 # (default: all archive) follow a `--`, because an option such as --configfile takes
 # every word after it as a value and would swallow a target.
+# After an interruption (kill, power loss, closed terminal) run the same command again: it
+# resumes, rerunning only what is missing or incomplete (scripts/snakemake.sh).
 set -euo pipefail
 options=()
 targets=()
@@ -18,6 +20,6 @@ cd "$root"
 bash scripts/bootstrap.sh
 export PATH="$root/.venv/bin:$PATH"
 # targets first: --configfile takes several values
-snakemake "${targets[@]}" --cores "${CORES:-all}" --configfile config/config.yaml ${options[@]+"${options[@]}"}
+bash scripts/snakemake.sh "${targets[@]}" --cores "${CORES:-all}" --configfile config/config.yaml ${options[@]+"${options[@]}"}
 snakemake --report results/paper/report.html --cores 1 --configfile config/config.yaml
 echo "done: results/paper/ (report: results/paper/report.html)"

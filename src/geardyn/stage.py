@@ -27,7 +27,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable, Iterable, Mapping
 
-from .errors import ConfigError, GeardynError
+from .errors import ConfigError, DatasetError, GeardynError
 
 PACKAGE = "geardyn"
 PACKAGE_DIR = Path(__file__).resolve().parent
@@ -160,6 +160,8 @@ def open_input(path: str | Path, what: str):
                            "geardyn")
     try:
         return read_dataset(p)
+    except DatasetError as exc:   # names the file and what to do already
+        raise DatasetError(f"{what}: {exc}") from None
     except (OSError, ValueError) as exc:
         raise GeardynError(f"{what} {p}: not a readable NetCDF dataset ({exc}); rebuild it or "
                            "remove it") from None
