@@ -39,8 +39,6 @@ rule model_variant:
     resources:
         mem_mb=1500,
         runtime=120,
-    conda:
-        CONDA_ENV
     script:
         "../scripts/model_variant.py"
 
@@ -65,8 +63,6 @@ rule model_variants_table:
     resources:
         mem_mb=1000,
         runtime=10,
-    conda:
-        CONDA_ENV
     script:
         "../scripts/model_variants_table.py"
 
