@@ -5,68 +5,85 @@ from geardyn.dynamics.parameters import model_config, needs_friction_table
 from geardyn.dynamics.variant_study import variant_config
 
 VARIANTS = config["model_variants"]["variants"]
+# The study repeats sweeps of the config; a config without them (a user's own study) has
+# no variant study, and asking for the target says which sweeps are missing.
+VARIANT_SWEEPS_MISSING = [s for s in config["model_variants"]["sweeps"] if s not in SWEEPS]
 # every variant's config is validated before any job runs (errors name the key)
-for _v in VARIANTS:
+for _v in VARIANTS if not VARIANT_SWEEPS_MISSING else ():
     variant_config(config, _v)
 VARIANT_CODE = code_digest("geardyn.dynamics.variant_study")
 
 
-def variant_inputs(wildcards):
-    """The stiffness stage always (the friction-dependent stiffness variant reads it), the
-    friction table when the config's friction model needs it."""
-    inputs = {"mesh_stiffness": f"{OUT}/{STAGE_OUTPUTS['mesh_stiffness']}"}
-    if needs_friction_table(config):
-        inputs["friction_table"] = f"{OUT}/{STAGE_OUTPUTS['friction_table']}"
-    return inputs
+if not VARIANT_SWEEPS_MISSING:
+
+    def variant_inputs(wildcards):
+        """The stiffness stage always (the friction-dependent stiffness variant reads it), the
+        friction table when the config's friction model needs it."""
+        inputs = {"mesh_stiffness": f"{OUT}/{STAGE_OUTPUTS['mesh_stiffness']}"}
+        if needs_friction_table(config):
+            inputs["friction_table"] = f"{OUT}/{STAGE_OUTPUTS['friction_table']}"
+        return inputs
 
 
-rule model_variant:
-    message:
-        "Model variant {wildcards.variant}: the study sweeps"
-    input:
-        unpack(variant_inputs),
-    output:
-        [f"{OUT}/model_variants/{{variant}}/{s}.nc" for s in config["model_variants"]["sweeps"]],
-    params:
-        model=model_config(config),
-        study=section("sweeps", "analysis", "model_variants"),
-        code=VARIANT_CODE,
-    log:
-        f"{OUT}/logs/model_variants/{{variant}}.log",
-    benchmark:
-        f"{OUT}/benchmarks/model_variants/{{variant}}.tsv"
-    threads: 1
-    resources:
-        mem_mb=1500,
-        runtime=120,
-    script:
-        "../scripts/model_variant.py"
+    rule model_variant:
+        message:
+            "Model variant {wildcards.variant}: the study sweeps"
+        input:
+            unpack(variant_inputs),
+        output:
+            [f"{OUT}/model_variants/{{variant}}/{s}.nc" for s in config["model_variants"]["sweeps"]],
+        params:
+            model=model_config(config),
+            study=section("sweeps", "analysis", "model_variants"),
+            code=VARIANT_CODE,
+        log:
+            f"{OUT}/logs/model_variants/{{variant}}.log",
+        benchmark:
+            f"{OUT}/benchmarks/model_variants/{{variant}}.tsv"
+        threads: 1
+        resources:
+            mem_mb=1500,
+            runtime=120,
+        script:
+            "../scripts/model_variant.py"
 
 
-rule model_variants_table:
-    message:
-        "Model variants against the paper: table and figure"
-    input:
-        [f"{OUT}/model_variants/{v}/{s}.nc" for v in VARIANTS
-         for s in config["model_variants"]["sweeps"]],
-    output:
-        table=f"{OUT}/tables/model_variants_vs_paper.csv",
-        pdf=f"{OUT}/figures/model_variants_chaos.pdf",
-        png=f"{OUT}/figures/model_variants_chaos.png",
-    params:
-        variants=list(VARIANTS),
-        figures=config["figures"],
-        code=code_digest("geardyn.dynamics.variant_study", "geardyn.plotting.model_variants"),
-    log:
-        log_path("model_variants"),
-    threads: 1
-    resources:
-        mem_mb=1000,
-        runtime=10,
-    script:
-        "../scripts/model_variants_table.py"
+    rule model_variants_table:
+        message:
+            "Model variants against the paper: table and figure"
+        input:
+            [f"{OUT}/model_variants/{v}/{s}.nc" for v in VARIANTS
+             for s in config["model_variants"]["sweeps"]],
+        output:
+            table=f"{OUT}/tables/model_variants_vs_paper.csv",
+            pdf=f"{OUT}/figures/model_variants_chaos.pdf",
+            png=f"{OUT}/figures/model_variants_chaos.png",
+        params:
+            variants=list(VARIANTS),
+            figures=config["figures"],
+            code=code_digest("geardyn.dynamics.variant_study", "geardyn.plotting.model_variants"),
+        log:
+            log_path("model_variants"),
+        threads: 1
+        resources:
+            mem_mb=1000,
+            runtime=10,
+        script:
+            "../scripts/model_variants_table.py"
 
 
-rule model_variants:
-    input:
-        rules.model_variants_table.output,
+    rule model_variants:
+        input:
+            rules.model_variants_table.output,
+
+else:
+
+    rule model_variants:
+        message:
+            "Model variants: not available for this config"
+        params:
+            missing=" ".join(VARIANT_SWEEPS_MISSING),
+        shell:
+            "echo 'geardyn: key model_variants.sweeps: {params.missing} not among the "
+            "sweeps of this config; list sweeps of the config there to run the variant study' >&2; "
+            "exit 2"
