@@ -84,7 +84,7 @@ def test_global_and_provenance_attributes(tmp_path):
         for name, var in nc.variables.items():
             # CF-1.11 §3.1/§3.2: every variable carries units and long_name.
             assert var.getncattr("units") and var.getncattr("long_name"), name
-            if var.ndim > 0 and var.dtype.kind in "biuf":
+            if var.ndim > 0 and var.dtype is not str and var.dtype.kind in "biuf":
                 filt = var.filters()
                 assert filt["zlib"] and filt["shuffle"] and filt["fletcher32"], (name, filt)
     assert attrs["Conventions"] == "CF-1.11"
@@ -113,13 +113,31 @@ def test_round_trip_is_lossless(tmp_path):
     assert solver_of(back) == {}
 
 
-def test_string_dimension_is_stored_as_cf_flags(tmp_path):
+def test_string_dimension_is_stored_as_a_cf_label(tmp_path):
     path = write_dataset(sample_dataset(), tmp_path / "f.nc", title="f")
     with netCDF4.Dataset(path) as nc:
         d = nc["direction"]
-        # CF-1.11 §4: a coordinate variable is numeric and strictly monotonic; §3.5 flags.
-        assert d.dtype.kind == "i" and list(d[:]) == [0, 1]
-        assert d.flag_meanings == "up down" and list(d.flag_values) == [0, 1]
+        # CF-1.11 §1.3: a coordinate variable is numeric, so the labels are a string
+        # auxiliary coordinate (§6.1) on a dimension of another name, named by the data.
+        assert d.dtype is str and d.dimensions == ("direction_index",)
+        assert list(d[:]) == ["up", "down"]
+        assert "direction" in nc["poincare_x"].coordinates.split()
+    # Plain xarray shows the labels (no geardyn needed to read them).
+    with xr.open_dataset(path) as plain:
+        assert list(plain["direction"].values) == ["up", "down"]
+
+
+def test_reads_the_integer_flags_of_older_files(tmp_path):
+    """Older geardyn files stored labels as the integer index with CF flags."""
+    ds = sample_dataset()
+    ds["direction"] = ("direction", np.arange(2, dtype=np.int32),
+                       {"units": "1", "long_name": "continuation direction",
+                        "flag_values": np.arange(2, dtype=np.int32), "flag_meanings": "up down",
+                        "geardyn_labels": 1})
+    ds.to_netcdf(tmp_path / "old.nc")
+    back = read_dataset(tmp_path / "old.nc")
+    assert list(back["direction"].values) == ["up", "down"]
+    assert "flag_values" not in back["direction"].attrs
 
 
 def test_rewriting_a_read_dataset_appends_history(tmp_path):

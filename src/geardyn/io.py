@@ -10,9 +10,11 @@ Every dataset geardyn produces goes through :func:`write_dataset`, which
   commit, the config subtree used (JSON), solver settings (JSON), package versions and
   the command;
 * stores a *string* dimension coordinate (e.g. ``direction = ["up", "down"]``), which
-  CF-1.11 §4/§5 does not allow as a coordinate variable (it must be numeric and
-  monotonic), as the integer index ``0, 1, ...`` with CF flag attributes
-  (``flag_values``, ``flag_meanings``, §3.5); :func:`read_dataset` restores the labels;
+  CF-1.11 §1.3/§5 does not allow as a coordinate variable (it must be numeric and
+  monotonic), as a string-valued auxiliary coordinate (a CF label, §6.1) on the
+  dimension ``<name>_index``: plain ``xarray.open_dataset`` then shows the labels
+  (``da.plot(hue="direction")`` has the legend "up", "down") and :func:`read_dataset`
+  makes them the dimension coordinate again;
 * compresses every numeric array losslessly (zlib level 4 with byte shuffle) and adds
   HDF5 Fletcher-32 checksums, so corruption of a chunk is detected when it is read;
 * writes to a temporary file in the target directory, flushes it to disk (``fsync``)
@@ -52,8 +54,10 @@ PAPER_REFERENCE = (
     "(2020), doi:10.1177/1687814020937500"
 )
 _PACKAGES = ("numpy", "scipy", "numba", "xarray", "netCDF4", "matplotlib", "snakemake")
-# Marks a dimension coordinate that was stored as integer flags (see module docstring).
-_LABELS_ATTR = "geardyn_labels"
+# Dimension of a string label coordinate on disk (see module docstring).
+LABEL_DIM_SUFFIX = "_index"
+# Files written before labels were stored as strings marked their integer flags so.
+_LEGACY_LABELS_ATTR = "geardyn_labels"
 _COMPRESSION = {"zlib": True, "complevel": 4, "shuffle": True, "fletcher32": True}
 
 
@@ -148,27 +152,29 @@ def provenance_attrs(*, config: Mapping[str, Any] | None, solver: Mapping[str, A
 
 
 def _encode_string_dims(ds: xr.Dataset) -> xr.Dataset:
-    """String dimension coordinates -> integer index with CF flag attributes (§3.5)."""
+    """String dimension coordinates -> CF label coordinates on ``<name>_index``."""
     for name in list(ds.dims):
         if name not in ds.coords or ds[name].dtype.kind not in "USO":
             continue
         labels = [str(v) for v in ds[name].values]
-        bad = [lab for lab in labels if not lab or any(c.isspace() for c in lab)]
-        if bad or len(set(labels)) != len(labels):
-            raise ValueError(f"coordinate '{name}': labels {labels!r} must be distinct, "
-                             f"non-empty and without blanks (CF flag_meanings)")
-        attrs = dict(ds[name].attrs)
-        attrs.update({"flag_values": np.arange(len(labels), dtype=np.int32),
-                      "flag_meanings": " ".join(labels), _LABELS_ATTR: 1})
-        ds = ds.assign_coords({name: (name, np.arange(len(labels), dtype=np.int32), attrs)})
+        if not all(labels) or len(set(labels)) != len(labels):
+            raise ValueError(f"coordinate '{name}': labels {labels!r} must be distinct and "
+                             f"non-empty")
+        ds = ds.drop_indexes(name).rename_dims({name: name + LABEL_DIM_SUFFIX})
+        ds[name] = ds[name].astype(object)   # variable-length strings, not char arrays
     return ds
 
 
 def _decode_string_dims(ds: xr.Dataset) -> xr.Dataset:
-    """Inverse of :func:`_encode_string_dims` (used by :func:`read_dataset`)."""
+    """Inverse of :func:`_encode_string_dims` (used by :func:`read_dataset`); also reads
+    the integer index with ``flag_meanings`` that older geardyn files hold instead."""
     for name in list(ds.coords):
+        dims = ds[name].dims
+        if dims == (name + LABEL_DIM_SUFFIX,) and ds[name].dtype.kind in "USO":
+            ds = ds.swap_dims({dims[0]: name})
+            continue
         attrs = dict(ds[name].attrs)
-        if attrs.pop(_LABELS_ATTR, None) is None:
+        if attrs.pop(_LEGACY_LABELS_ATTR, None) is None:
             continue
         labels = np.array(attrs.pop("flag_meanings").split())
         attrs.pop("flag_values", None)
@@ -289,11 +295,17 @@ def read_named(inputs, *names: str) -> tuple:
 def read_dataset(path: str | Path) -> xr.Dataset:
     """Open a geardyn dataset fully into memory (the file is closed on return).
 
-    String dimension coordinates stored as CF flags by :func:`write_dataset` come back
-    as their labels.
+    String label coordinates stored by :func:`write_dataset` on ``<name>_index`` come
+    back as the dimension coordinate ``name``.
     """
     with xr.open_dataset(path, engine="netcdf4") as ds:
         return _decode_string_dims(ds.load())
+
+
+def sweep_dim(ds: xr.Dataset) -> str:
+    """Dimension of the swept values: the integer ``value`` index of a sweep chunk, else
+    the swept parameter (attribute ``parameter``, e.g. ``omega``) of a bifurcation dataset."""
+    return "value" if "value" in ds.dims else ds.attrs["parameter"]
 
 
 def config_of(ds: xr.Dataset) -> dict:

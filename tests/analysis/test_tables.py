@@ -1,5 +1,5 @@
 """Sweep indicators and the regime tables on a synthetic sweep dataset laid out like the
-dynamics stage's (direction, value, period, state) Poincaré array."""
+bifurcation datasets' (direction, omega, period, state) Poincaré array."""
 
 import csv
 
@@ -38,16 +38,15 @@ def synthetic_sweep():
             pts[d, i, :, 6] = 0.01 * np.arange(n_rec)   # X_s drift: not a coupled state
             xmax[d, i] = seq.max()
     ds = xr.Dataset(
-        {"poincare": (("direction", "value", "period", "state"), pts,
+        {"poincare": (("direction", "omega", "period", "state"), pts,
                       {"units": "1", "long_name": "Poincare points"}),
-         "status": (("direction", "value"), np.zeros((2, omega.size), np.int8),
+         "status": (("direction", "omega"), np.zeros((2, omega.size), np.int8),
                     {"units": "1", "long_name": "status"}),
-         "x_sp_max": (("direction", "value"), xmax, {"units": "1", "long_name": "max X_sp"})},
+         "x_sp_max": (("direction", "omega"), xmax, {"units": "1", "long_name": "max X_sp"})},
         coords={"direction": ("direction", ["up", "down"], {"units": "1", "long_name": "dir"}),
-                "value": ("value", np.arange(omega.size), {"units": "1", "long_name": "index"}),
+                "omega": ("omega", omega, {"units": "1", "long_name": "Omega"}),
                 "period": ("period", np.arange(n_rec), {"units": "1", "long_name": "period"}),
-                "state": ("state", list(STATES), {"units": "1", "long_name": "state"}),
-                "parameter_value": ("value", omega, {"units": "1", "long_name": "Omega"})},
+                "state": ("state", list(STATES), {"units": "1", "long_name": "state"})},
         attrs={"sweep": "fig09a", "parameter": "omega", "figure": "fig09", "panel": "a"})
     return ds
 
@@ -56,7 +55,7 @@ def test_sweep_indicators_tables_and_cf(tmp_path):
     ds = synthetic_sweep()
     ind = sweep_indicators(ds)
     up = ind["regime"].sel(direction="up").values
-    omega = ds["parameter_value"].values
+    omega = ds["omega"].values
     # by construction (X_s drift ignored: only the coupled states are tested)
     assert np.all(up[omega < 1.6] == 1) and np.all(up[(omega >= 1.6) & (omega < 1.8)] == 2)
     assert np.all(up[(omega >= 1.8) & (omega < 2.8)] == CHAOTIC)   # no LLE: K01 decides
@@ -90,11 +89,11 @@ def test_disagreement_rows_list_every_disagreeing_value():
     # λ1 per value: contracting on the periodic values, expanding on the logistic chaos,
     # except two values made to contradict the other indicators: a "periodic" value with
     # λ1 > tol (P2 at Ω = 1.6) and a chaotic value with λ1 < −tol (Ω = 2.0)
-    omega = ds["parameter_value"].values
+    omega = ds["omega"].values
     lle = np.where((omega >= 1.8) & (omega < 2.8), np.log(2.0), -0.1)[None].repeat(2, 0)
     lle[0, omega == 1.6] = 0.2
     lle[0, omega == 2.0] = -0.2
-    ds["lle"] = (("direction", "value"), lle, {"units": "1", "long_name": "lle"})
+    ds["lle"] = (("direction", "omega"), lle, {"units": "1", "long_name": "lle"})
     full = ds.assign(sweep_indicators(ds).data_vars)
     rows = disagreement_rows(full)
     bad = full["indicators_agree"].values == 0

@@ -51,3 +51,37 @@ def test_speed_sweep_shape():
          for i in range(ds.sizes["value"])]
     assert n[0] == 1 and n[-1] == 1          # period-1 at both ends
     assert max(n) >= 30                      # a chaotic (or long-period) window between
+
+
+def test_bifurcation_dataset_describes_itself_to_plain_xarray(tmp_path):
+    """Written as the workflow writes it, a bifurcation dataset opened with plain xarray
+    plots against the swept parameter, with the labels of the directions as legend."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import xarray as xr
+
+    from geardyn.archive import cf_compliance_failures
+    from geardyn.dynamics.sweep import by_parameter
+    from geardyn.io import write_dataset
+
+    cfg = _cfg(2, 1)
+    ds = by_parameter(assemble([sweep_chunk(cfg, "s", k) for k in range(2)]))
+    path = write_dataset(ds, tmp_path / "bifurcation_s.nc", title="sweep s")
+    with xr.open_dataset(path) as plain:
+        # the swept values of _cfg, in SI, as the dimension coordinate
+        np.testing.assert_allclose(plain["omega"].values, np.linspace(0.7, 1.1, 9), rtol=1e-15)
+        # b_c of the schema default (dynamics.displacement_scale = 1 µm), with its unit
+        assert plain.attrs["displacement_scale"] == pytest.approx(1.0e-6, rel=1e-12)
+        assert plain.attrs["displacement_scale_units"] == "m"
+        lines = plain["x_sp_max"].plot(hue="direction")
+        ax = plt.gca()
+        # xarray's "long_name [units]" of the coordinate (it wraps long labels)
+        assert " ".join(ax.get_xlabel().split()) == \
+            "dimensionless mesh frequency Omega = omega_h/omega_n [1]"
+        assert [t.get_text() for t in ax.get_legend().get_texts()] == ["up", "down"]
+        assert len(lines) == 2 and lines[0].get_xdata().size == 9
+        plt.close("all")
+    # CF-1.11 at every priority (compliance-checker), as for every pipeline dataset
+    assert cf_compliance_failures(path, criteria="strict") == []

@@ -60,19 +60,18 @@ def bifurcation_dataset(n_values=60, n_rec=40, regime="value", diverge_at=None):
     poincare = np.zeros((2, n_values, n_rec, len(STATES)))
     poincare[0, :, :, 0], poincare[1, :, :, 0] = up, down
     ds = xr.Dataset(
-        {"poincare": (("direction", "value", "period", "state"), poincare,
+        {"poincare": (("direction", "r", "period", "state"), poincare,
                       {"units": "1", "long_name": "Poincaré section"})},
-        coords={"direction": ["up", "down"], "value": np.arange(n_values),
-                "period": np.arange(n_rec), "state": STATES,
-                "parameter_value": ("value", r, {"units": "1", "long_name": "map parameter r"})},
+        coords={"direction": ["up", "down"], "r": ("r", r, {"units": "1", "long_name": "map parameter r"}),
+                "period": np.arange(n_rec), "state": STATES},
         attrs={"parameter": "r", "parameter_long_name": "dimensionless speed Ω",
                "parameter_units": "1"})
     attrs = {"units": "1", "long_name": "regime", "flag_values": FLAG_VALUES,
              "flag_meanings": FLAG_MEANINGS}
     if regime == "value":
-        ds["regime"] = ("value", _regime_codes(up), attrs)
+        ds["regime"] = ("r", _regime_codes(up), attrs)
     elif regime == "direction":
-        ds["regime"] = (("direction", "value"), np.stack([_regime_codes(up), _regime_codes(down)]), attrs)
+        ds["regime"] = (("direction", "r"), np.stack([_regime_codes(up), _regime_codes(down)]), attrs)
     return ds
 
 
@@ -198,7 +197,7 @@ def test_plot_bifurcation_after_netcdf_round_trip(tmp_path):
     from geardyn.io import read_dataset, write_dataset
 
     ds = bifurcation_dataset(20, 10, regime="direction")
-    for name in ("direction", "value", "period", "state"):
+    for name in ("direction", "period", "state"):
         ds[name].attrs.update(units="1", long_name=name)
     path = write_dataset(ds, tmp_path / "bif.nc", title="synthetic bifurcation (plot test)")
     back = read_dataset(path)

@@ -14,6 +14,7 @@ from dataclasses import asdict, dataclass
 import numpy as np
 
 from ..errors import ConfigError
+from ..io import sweep_dim
 from .periodicity import MAX_PERIOD, band_period, count_distinct, detect_period
 from .regimes import (DEFAULT_K01_HIGH, DEFAULT_K01_LOW, DEFAULT_LLE_TOL, FLAG_MEANINGS,
                       FLAG_VALUES, classify)
@@ -204,25 +205,27 @@ def indicator_dataset(indicators, dims=("value",), settings: AnalysisSettings | 
 
 def sweep_indicators(ds, *, lle=None, states=COUPLED_STATES, observable: str = "x_sp",
                      settings: AnalysisSettings = AnalysisSettings()):
-    """Indicators of every (direction, value) of a sweep dataset (variables ``poincare``
-    (direction, value, period, state) and ``status``, 0 = ok), as a dataset to merge.
+    """Indicators of every (direction, swept value) of a sweep chunk or bifurcation dataset
+    (variables ``poincare`` (direction, value or parameter, period, state) and ``status``,
+    0 = ok), as a dataset to merge.
 
-    lle : (direction, value) largest exponents per mesh period, default the dataset's
+    lle : (direction, swept value) largest exponents per mesh period, default the dataset's
         ``lle`` variable if present, else not computed (NaN).
     states : state names used for the period test (default the coupled δ-subsystem;
         all states if the dataset has no such names).
     observable : state name of the 0–1 test observable (default ``x_sp``, MODEL §7); it
         must be among ``states``; the first state if the dataset has no state names.
     """
+    dim = sweep_dim(ds)
     poincare = ds["poincare"]
     names = [str(s) for s in poincare["state"].values] if "state" in poincare.coords else []
     if states is not None and names and all(s in names for s in states):
         poincare = poincare.sel(state=list(states))
-    pts = poincare.transpose("direction", "value", "period", "state").values
-    status = (ds["status"].transpose("direction", "value").values if "status" in ds
+    pts = poincare.transpose("direction", dim, "period", "state").values
+    status = (ds["status"].transpose("direction", dim).values if "status" in ds
               else np.zeros(pts.shape[:2], dtype=np.int8))
     if lle is None and "lle" in ds:
-        lle = ds["lle"].transpose("direction", "value").values
+        lle = ds["lle"].transpose("direction", dim).values
     lle = np.full(pts.shape[:2], np.nan) if lle is None else np.asarray(lle, dtype=float)
     used = [str(s) for s in poincare["state"].values] if "state" in poincare.coords else []
     if used and observable not in used:
@@ -231,5 +234,5 @@ def sweep_indicators(ds, *, lle=None, states=COUPLED_STATES, observable: str = "
     inds = [[analyse_poincare(pts[d, v], lle=float(lle[d, v]), observable=obs,
                               diverged=bool(status[d, v] != 0), settings=settings)
              for v in range(pts.shape[1])] for d in range(pts.shape[0])]
-    out = indicator_dataset(inds, ("direction", "value"), settings)
-    return out.assign_coords(direction=ds["direction"], value=ds["value"])
+    out = indicator_dataset(inds, ("direction", dim), settings)
+    return out.assign_coords({"direction": ds["direction"], dim: ds[dim]})

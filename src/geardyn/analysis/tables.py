@@ -3,7 +3,7 @@ direction), ``tables/regimes_vs_paper.csv`` (the paper's statements beside ours)
 ``tables/indicator_disagreements.csv`` (every value whose indicators disagree).
 
 Both read assembled sweep datasets (attributes ``sweep``, ``parameter``, ``figure``,
-``panel``; coordinate ``parameter_value`` in SI; variable ``regime`` from
+``panel``; the swept parameter as dimension coordinate, in SI; variable ``regime`` from
 :func:`geardyn.analysis.indicators.sweep_indicators`), so a rule script only loads the
 datasets and calls :func:`write_csv` on these rows.
 """
@@ -31,7 +31,7 @@ def regimes_rows(ds) -> list[dict]:
     paper's units: Ω and μ0 dimensionless, b_h in µm)."""
     param = ds.attrs["parameter"]
     unit, scale = _unit(param)
-    values = ds["parameter_value"].values
+    values = ds[ds.attrs["parameter"]].values
     rows = []
     for d in [str(x) for x in ds["direction"].values]:
         codes = ds["regime"].sel(direction=d).values
@@ -60,7 +60,7 @@ def disagreement_rows(ds, lle_tol: float | None = None) -> list[dict]:
         lle_tol = float(cfg.get("analysis", {}).get("lle_tol", DEFAULT_LLE_TOL))
     param = ds.attrs["parameter"]
     unit, scale = _unit(param)
-    values = ds["parameter_value"].values
+    values = ds[ds.attrs["parameter"]].values
     has_periods = "record_periods" in ds
     rows = []
     for d in [str(x) for x in ds["direction"].values]:
@@ -70,7 +70,7 @@ def disagreement_rows(ds, lle_tol: float | None = None) -> list[dict]:
         for i in np.flatnonzero(~agree & (regime != DIVERGED)):
             pn, lle = int(sel["period_n"].values[i]), float(sel["lle"].values[i])
             rows.append({
-                "sweep": ds.attrs["sweep"], "direction": d, "index": int(ds["value"].values[i]),
+                "sweep": ds.attrs["sweep"], "direction": d, "index": int(i),
                 "parameter": param, "value": float(values[i]) * scale, "unit": unit,
                 "regime": label(int(regime[i])), "period_n": pn, "lle": lle,
                 "k01": float(sel["k01"].values[i]), "k01_plain": float(sel["k01_plain"].values[i]),
@@ -86,7 +86,7 @@ def jump_intervals(ds, response: str = "x_sp_max", rel_tol: float = 2.0e-2):
     dirs = [str(x) for x in ds["direction"].values]
     if not {"up", "down"} <= set(dirs) or response not in ds:
         return None
-    return coexistence_intervals(ds["parameter_value"].values,
+    return coexistence_intervals(ds[ds.attrs["parameter"]].values,
                                  ds[response].sel(direction="up").values,
                                  ds[response].sel(direction="down").values, rel_tol=rel_tol)
 
@@ -97,7 +97,7 @@ def paper_rows(ds, direction: str = "up") -> list[dict]:
     if direction not in [str(x) for x in ds["direction"].values]:
         return []
     return comparison_rows(ds.attrs.get("figure", ""), ds.attrs.get("panel", ""),
-                           ds["parameter_value"].values,
+                           ds[ds.attrs["parameter"]].values,
                            ds["regime"].sel(direction=direction).values,
                            direction=direction, sweep=ds.attrs["sweep"],
                            jumps=jump_intervals(ds))

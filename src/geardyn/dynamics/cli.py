@@ -52,7 +52,7 @@ def solver_settings(config) -> dict:
 
 def run_sweep(args) -> int:
     from .analyse import analyse_chunk, with_indicators
-    from .sweep import assemble, sweep_chunk
+    from .sweep import assemble, by_parameter, sweep_chunk
 
     config = load_config(args.config, args.set)
     if args.sweep not in config["sweeps"]:
@@ -65,7 +65,7 @@ def run_sweep(args) -> int:
     parts = [sweep_chunk(config, args.sweep, k, n, *up) for k in ks]
     # as the workflow's analyse_chunk + assemble_sweep: indicators per chunk, then join
     parts = [with_indicators(p, analyse_chunk(p, config, *up)) for p in parts]
-    ds = parts[0] if len(parts) == 1 else assemble(parts)
+    ds = by_parameter(parts[0] if len(parts) == 1 else assemble(parts))
     write_dataset(ds, args.out, title=f"Bifurcation sweep {args.sweep}",
                   config={**subtree(config, *MODEL_SECTIONS, "analysis"), "sweep": sweep},
                   solver=solver_settings(config))

@@ -188,13 +188,16 @@ def _sweep_dataset(base, sweep, name, values, index, directions, poincare, stats
     ds.attrs.update({
         "sweep": name, "parameter": param, "parameter_long_name": long_name,
         "parameter_units": units, "figure": sweep["figure"], "panel": sweep["panel"],
-        "dimensionless_groups_json": _groups_json(base),
+        **_scale_attrs(base),
     })
     return ds
 
 
-def _groups_json(model: GearModel) -> str:
-    return json.dumps(model.groups(), sort_keys=True)
+def _scale_attrs(model: GearModel) -> dict:
+    """The scales of the dimensionless variables: b_c (with its unit) for plain readers,
+    all groups as JSON."""
+    return {"displacement_scale": model.displacement_scale, "displacement_scale_units": "m",
+            "dimensionless_groups_json": json.dumps(model.groups(), sort_keys=True)}
 
 
 def assemble(chunks: Sequence[xr.Dataset]) -> xr.Dataset:
@@ -205,6 +208,14 @@ def assemble(chunks: Sequence[xr.Dataset]) -> xr.Dataset:
     if not np.array_equal(idx, np.arange(idx.size)):
         raise ValueError("sweep chunks do not tile the value index 0..n-1")
     return ds
+
+
+def by_parameter(ds: xr.Dataset) -> xr.Dataset:
+    """The published layout of a sweep (or chunk) dataset: the swept parameter, named as
+    in the config (``omega``, ``half_backlash``, ...; SI values), is the dimension
+    coordinate in place of the integer ``value`` index that chunks are tiled by."""
+    param = ds.attrs["parameter"]
+    return ds.rename({"parameter_value": param}).swap_dims({"value": param}).drop_vars("value")
 
 
 # ---- single points and trajectories ----------------------------------------------------
@@ -269,7 +280,6 @@ def trajectory_dataset(model: GearModel, res, case: str, samples_per_period: int
                      "flag_values": np.array([0, 1, 2], dtype=np.int8),
                      "flag_meanings": kernel.STATUS_MEANINGS})
     ds.attrs.update({"case": case, "omega": model.omega,
-                     "parameter_label": parameter_label(model),
-                     "dimensionless_groups_json": _groups_json(model),
+                     "parameter_label": parameter_label(model), **_scale_attrs(model),
                      "samples_per_period": samples_per_period})
     return ds

@@ -2,10 +2,10 @@
 swept parameter, both continuation directions, regime bands behind the points.
 
 Input: the assembled sweep datasets ``datasets/bifurcation_{sweep}.nc`` with dims
-``direction`` ("up", "down"), ``value``, ``period``, ``state``; coordinate
-``parameter_value(value)``; variable ``poincare(direction, value, period, state)`` (NaN
-where the integration diverged); optional ``regime`` (int codes with CF ``flag_values`` /
-``flag_meanings``, along ``value`` or ``(direction, value)``); attrs ``parameter``,
+``direction`` ("up", "down"), the swept parameter (named by attr ``parameter``, SI
+values), ``period``, ``state``; variable ``poincare(direction, <parameter>, period,
+state)`` (NaN where the integration diverged); optional ``regime`` (int codes with CF
+``flag_values`` / ``flag_meanings``, along the parameter or (direction, parameter)); attrs
 ``parameter_long_name``, ``parameter_units``.  Figures never recompute physics.
 """
 
@@ -22,11 +22,18 @@ import xarray as xr
 from matplotlib.lines import Line2D
 from matplotlib.patches import Patch
 
+from ..io import sweep_dim
 from .common import figure_style, panel_label, save_figure
 
 Y_LABEL = r"$\bar{X}_{sp}$ (–)"
 UP_COLOR = "k"
-DOWN_COLOR = "tab:orange"
+# Okabe-Ito blue: distinct from black and dark on every (light) regime band, the pink
+# chaos band included, also in grey-scale print.
+DOWN_COLOR = "#0072B2"
+# Marker diameters (pt): at 300 dpi the up points are 5 px, the down points beneath them
+# 7 px, so a down point hidden by an up point still shows as a blue rim.
+UP_MARKERSIZE = 1.2
+DOWN_MARKERSIZE = 1.7
 
 # Regime groups drawn as bands: (label, colour).  Period-n for n >= 4 share one colour.
 REGIME_STYLE = {
@@ -144,7 +151,7 @@ def _draw_regimes(ax, ds: xr.Dataset, x: np.ndarray, order: np.ndarray) -> set[s
     if len(strips) > 1:
         used.add("_strips")
     for da, y0, y1 in strips:
-        codes = da.transpose("value").values[order]
+        codes = da.transpose(sweep_dim(ds)).values[order]
         groups = [regime_group(code_to_meaning.get(int(c), "undetermined")) for c in codes]
         for a, b, g in regime_runs(groups, x):
             ax.axvspan(a, b, ymin=y0, ymax=y1, color=REGIME_STYLE[g][1], lw=0, zorder=0)
@@ -152,10 +159,11 @@ def _draw_regimes(ax, ds: xr.Dataset, x: np.ndarray, order: np.ndarray) -> set[s
     return used
 
 
-def plot_bifurcation_axes(ax, ds: xr.Dataset, *, markersize: float = 0.6) -> list:
+def plot_bifurcation_axes(ax, ds: xr.Dataset) -> list:
     """Draw one bifurcation panel on ``ax``; returns the legend handles."""
     x_label, factor = parameter_axis(ds)
-    x_all = ds["parameter_value"].values.astype(float) * factor
+    dim = sweep_dim(ds)
+    x_all = ds[dim].values.astype(float) * factor
     order = np.argsort(x_all, kind="stable")
     x = x_all[order]
     band_handles = []
@@ -167,15 +175,15 @@ def plot_bifurcation_axes(ax, ds: xr.Dataset, *, markersize: float = 0.6) -> lis
             band_handles.append(Line2D([], [], ls="none", label="top strip: down sweep"))
     xsp = ds["poincare"].sel(state="x_sp")
     dirs = [str(d) for d in ds["direction"].values] if "direction" in ds.dims else ["up"]
-    style = {"up": (UP_COLOR, markersize, 3, "up sweep"),
-             "down": (DOWN_COLOR, 1.6 * markersize, 2, "down sweep")}
+    style = {"up": (UP_COLOR, UP_MARKERSIZE, 3, "up sweep"),
+             "down": (DOWN_COLOR, DOWN_MARKERSIZE, 2, "down sweep")}
     point_handles = {}
     for d in sorted(dirs, key=lambda s: s != "down"):   # down first, up on top
-        color, ms, z, label = style.get(d, ("tab:blue", markersize, 2, f"{d} sweep"))
-        y = (xsp.sel(direction=d) if "direction" in xsp.dims else xsp).transpose("value", "period").values[order]
+        color, ms, z, label = style.get(d, ("tab:green", DOWN_MARKERSIZE, 2, f"{d} sweep"))
+        y = (xsp.sel(direction=d) if "direction" in xsp.dims else xsp).transpose(dim, "period").values[order]
         xx = np.broadcast_to(x[:, None], y.shape)
         ok = np.isfinite(y)
-        line, = ax.plot(xx[ok], y[ok], ls="none", marker=".", ms=ms, mew=0, color=color,
+        line, = ax.plot(xx[ok], y[ok], ls="none", marker="o", ms=ms, mew=0, color=color,
                         zorder=z, rasterized=True, label=label)
         point_handles[d] = line
     ax.set_xlim(x[0] - 0.5 * _spacing(x), x[-1] + 0.5 * _spacing(x))
@@ -192,24 +200,29 @@ def plot_bifurcation(datasets: list[xr.Dataset], panels: list[str], figures_cfg:
                      paths: Iterable[str | Path]) -> None:
     """One bifurcation panel per dataset, stacked vertically, labelled ``panels``.
 
-    Up-sweep points dark and small, down-sweep points orange beneath them, regime bands
-    (if a ``regime`` variable exists) behind; legend per panel.  Writes every path (PDF,
-    PNG at ``figures.dpi``) with fixed metadata.
+    Up-sweep points black, down-sweep points blue beneath them, regime bands (if a
+    ``regime`` variable exists) behind; one legend for the figure, below the panels,
+    listing every entry any panel uses.  Writes every path (PDF, PNG at
+    ``figures.dpi``) with fixed metadata.
     """
     if len(datasets) != len(panels):
         raise ValueError(f"plot_bifurcation: {len(datasets)} datasets but {len(panels)} panel labels")
     figures_cfg = figures_cfg or {}
     width = figures_cfg.get("column_width", 7.0)
     with figure_style(figures_cfg):
-        fig, axes = plt.subplots(len(datasets), 1, figsize=(width, 0.36 * width * len(datasets)),
-                                 squeeze=False)
+        fig, axes = plt.subplots(len(datasets), 1, figsize=(width, 0.3 * width * len(datasets) + 0.5),
+                                 squeeze=False, layout="constrained")
+        handles: dict[str, object] = {}
         for ax, ds, letter in zip(axes[:, 0], datasets, panels):
-            handles = plot_bifurcation_axes(ax, ds)
+            for h in plot_bifurcation_axes(ax, ds):
+                handles.setdefault(h.get_label(), h)
             panel_label(ax, letter)
             title = str(ds.attrs.get("panel_title", fixed_parameters_label(ds)))
             if title:
                 ax.set_title(title, loc="right")
-            ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.005, 1.0),
-                      markerscale=6, handlelength=1.2, borderaxespad=0.0)
-        fig.tight_layout()
+        points = [h for h in handles.values() if isinstance(h, Line2D) and h.get_marker() != "None"]
+        rest = [h for h in handles.values() if h not in points]
+        fig.legend(handles=points + rest, loc="outside lower center",
+                   ncol=min(len(handles), 6), markerscale=3, handlelength=1.2,
+                   columnspacing=1.2)
         save_figure(fig, paths, dpi=figures_cfg.get("dpi", 300))
