@@ -15,7 +15,7 @@ from matplotlib.image import imread
 
 from geardyn.plotting.bifurcation import (axis_label, plot_bifurcation, plot_bifurcation_axes,
                                           regime_group, regime_runs)
-from geardyn.plotting.panels import amplitude_spectrum, plot_panels
+from geardyn.plotting.panels import MAP_MIN_SPAN, map_limits, plot_case_row, plot_panels
 
 STATES = ["x_sp", "x_sp_velocity", "y_s", "y_s_velocity", "y_p", "y_p_velocity",
           "x_s", "x_s_velocity", "x_p", "x_p_velocity"]
@@ -98,26 +98,30 @@ def _png_std(path):
 
 
 # ---- helpers ------------------------------------------------------------------------------
-def test_amplitude_spectrum_recovers_sinusoid_amplitudes():
-    """A cos(2π f0 t) with f0 on a bin shows amplitude A at f0 after the Hann window's
-    coherent-gain correction 2/Σw (exact for on-bin tones; the Hann sidelobe leakage of
-    the other tone, 40 bins away, is < 1e-6)."""
-    dt, n = 1 / 64, 64 * 100
-    t = np.arange(n) * dt
-    x = 5.0 + 0.7 * np.cos(2 * np.pi * 3.0 * t) + 0.2 * np.sin(2 * np.pi * 0.5 * t)
-    f, a = amplitude_spectrum(x, dt)
-    assert f[np.argmax(a)] == pytest.approx(3.0, abs=1e-12)
-    assert a[np.argmin(abs(f - 3.0))] == pytest.approx(0.7, rel=1e-6)
-    assert a[np.argmin(abs(f - 0.5))] == pytest.approx(0.2, rel=1e-6)
-    assert a[0] < 1e-6                                   # mean removed (leakage only)
-    assert f[-1] == pytest.approx(32.0)                  # Nyquist = 1/(2 dt)
+def test_poincare_map_of_a_periodic_orbit_is_scaled_to_the_attractor():
+    """A period-1 orbit's section points differ by round-off (1e-11): the map's window is
+    MAP_MIN_SPAN of the attractor's extent (the phase portrait's), not the round-off."""
+    import matplotlib.pyplot as plt
+
+    ds = trajectory_dataset()
+    pc = ds["poincare"].values.copy()
+    pc[:, 0] = 1.2 + 1e-11 * np.sin(np.arange(pc.shape[0]))
+    pc[:, 1] = -0.5 + 1e-11 * np.cos(np.arange(pc.shape[0]))
+    ds["poincare"] = (("period", "state"), pc, ds["poincare"].attrs)
+    fig, axes = plt.subplots(1, 4)
+    plot_case_row(axes, ds)
+    (x0, x1), (y0, y1) = axes[1].get_xlim(), axes[1].get_ylim()
+    # attractor extent of trajectory_dataset: x in [-1.4, 1.4] at most, ptp from the data
+    assert x1 - x0 == pytest.approx(MAP_MIN_SPAN * np.ptp(ds["x_sp"].values), rel=1e-9)
+    assert y1 - y0 == pytest.approx(MAP_MIN_SPAN * np.ptp(ds["x_sp_velocity"].values), rel=1e-9)
+    assert x0 < 1.2 < x1 and y0 < -0.5 < y1
+    plt.close(fig)
 
 
-def test_amplitude_spectrum_rejects_bad_input():
-    with pytest.raises(ValueError, match="dt"):
-        amplitude_spectrum(np.ones(16), 0.0)
-    with pytest.raises(ValueError, match="1-D"):
-        amplitude_spectrum(np.ones((4, 4)), 0.1)
+def test_map_limits_keep_a_wide_cloud():
+    """A chaotic cloud wider than MAP_MIN_SPAN of the attractor keeps its own range (+10 %)."""
+    lo, hi = map_limits(np.array([0.0, 4.0]), np.array([-5.0, 5.0]))
+    assert (lo, hi) == pytest.approx((-0.2, 4.2))
 
 
 def test_regime_runs_tile_the_axis():

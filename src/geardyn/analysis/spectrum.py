@@ -2,11 +2,13 @@
 12, 14: amplitude of X̄_sp against frequency in units of the mesh frequency f_m).
 
 Method (e.g. Heinzel, Rüdiger & Schilling, "Spectrum and spectral density estimation by
-the DFT", MPI Gravitationsphysik 2002, §9): the signal x_k, k = 0 … N − 1 (mean removed
-by default) is multiplied by a window w_k (Hann by default), transformed X_m = Σ w_k x_k
-e^{−2πi km/N}, and normalised by the window's coherent gain S1 = Σ w_k:
+the DFT", MPI Gravitationsphysik 2002, §9): ``scipy.signal.periodogram`` with a periodic
+(DFT-even) window w_k and ``scaling="spectrum"`` gives the one-sided power spectrum
+P_m = c_m |X_m|² / S1², X_m = Σ w_k x_k e^{−2πi km/N}, S1 = Σ w_k (the window's coherent
+gain), c_m = 2 except at m = 0 and at the Nyquist bin m = N/2 (N even), which have no
+negative-frequency twin.  The amplitude is
 
-    A_0 = |X_0| / S1,   A_m = 2 |X_m| / S1 (0 < m < N/2),   A_{N/2} = |X_{N/2}| / S1,
+    A_m = sqrt(2 P_m) (0 < m < N/2),   A_m = sqrt(P_m) (m = 0, m = N/2),
 
 so a sinusoid a cos(2π f t + ψ) whose frequency falls on a bin gives A = a exactly; off
 bin the Hann window's scalloping loss lowers the peak bin to no less than 0.849 a
@@ -16,26 +18,19 @@ bin the Hann window's scalloping loss lowers the peak bin to no less than 0.849 
 from __future__ import annotations
 
 import numpy as np
+from scipy import signal as sps
 
-_WINDOWS = ("hann", "rectangular")
-
-
-def window(name: str, n: int) -> np.ndarray:
-    """Periodic (DFT-even) window of length n: 'hann' w_k = sin²(πk/N), or 'rectangular'."""
-    if name == "hann":
-        return np.sin(np.pi * np.arange(n) / n) ** 2
-    if name == "rectangular":
-        return np.ones(n)
-    raise ValueError(f"window must be one of {_WINDOWS}; got {name!r}")
+# our names -> scipy.signal window names
+_WINDOWS = {"hann": "hann", "rectangular": "boxcar"}
 
 
-def amplitude_spectrum(signal, samples_per_period: float, *, window_name: str = "hann",
+def amplitude_spectrum(samples, samples_per_period: float, *, window_name: str = "hann",
                        remove_mean: bool = True) -> tuple[np.ndarray, np.ndarray]:
     """One-sided amplitude spectrum of a uniformly sampled signal.
 
     Parameters
     ----------
-    signal : (N,) samples, uniformly spaced in time (any unit; the amplitude has it).
+    samples : (N,) samples, uniformly spaced in time (any unit; the amplitude has it).
     samples_per_period : samples per mesh period T_m (1), so that frequency is returned in
         units of the mesh frequency f_m = 1/T_m.  For a whole number of mesh periods in
         the record the mesh harmonics fall on bins exactly.
@@ -48,23 +43,23 @@ def amplitude_spectrum(signal, samples_per_period: float, *, window_name: str = 
     frequency : (N//2 + 1,) frequencies in units of f_m (1).
     amplitude : (N//2 + 1,) amplitudes, same unit as the signal.
     """
-    x = np.asarray(signal, dtype=float).ravel()
-    n = x.size
-    if n < 2:
-        raise ValueError(f"signal needs at least 2 samples; got {n}")
+    x = np.asarray(samples, dtype=float)
+    if x.ndim != 1 or x.size < 2:
+        raise ValueError(f"samples: need a 1-D record of at least 2 samples; got shape {x.shape}")
     if not np.all(np.isfinite(x)):
-        raise ValueError("signal holds non-finite values")
+        raise ValueError("samples hold non-finite values")
     if not (np.isfinite(samples_per_period) and samples_per_period > 0):
         raise ValueError(f"samples_per_period must be positive; got {samples_per_period!r}")
-    if remove_mean:
-        x = x - x.mean()
-    w = window(window_name, n)
-    spec = np.abs(np.fft.rfft(w * x)) / w.sum()
-    spec[1:] *= 2.0
-    if n % 2 == 0:
-        spec[-1] /= 2.0           # the Nyquist bin has no negative-frequency twin
-    freq = np.fft.rfftfreq(n, d=1.0 / samples_per_period)
-    return freq, spec
+    if window_name not in _WINDOWS:
+        raise ValueError(f"window must be one of {tuple(_WINDOWS)}; got {window_name!r}")
+    freq, power = sps.periodogram(x, fs=samples_per_period, window=_WINDOWS[window_name],
+                                  detrend="constant" if remove_mean else False,
+                                  return_onesided=True, scaling="spectrum")
+    twin = np.full(freq.size, 2.0)
+    twin[0] = 1.0
+    if x.size % 2 == 0:
+        twin[-1] = 1.0
+    return freq, np.sqrt(twin * power)
 
 
 def dominant_peaks(frequency, amplitude, n_peaks: int = 5,
