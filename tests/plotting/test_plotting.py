@@ -119,9 +119,9 @@ def test_poincare_map_of_a_periodic_orbit_is_scaled_to_the_attractor():
 
 
 def test_map_limits_keep_a_wide_cloud():
-    """A chaotic cloud wider than MAP_MIN_SPAN of the attractor keeps its own range (+10 %)."""
+    """A chaotic cloud wider than MAP_MIN_SPAN of the attractor keeps its own range (+30 %)."""
     lo, hi = map_limits(np.array([0.0, 4.0]), np.array([-5.0, 5.0]))
-    assert (lo, hi) == pytest.approx((-0.2, 4.2))
+    assert (lo, hi) == pytest.approx((-0.6, 4.6))
 
 
 def test_regime_runs_tile_the_axis():
@@ -169,6 +169,27 @@ def test_plot_bifurcation_deterministic_and_not_blank(tmp_path, regime):
         assert pa.read_bytes() == pb.read_bytes()
     # measured ~0.2–0.3 for these figures; a blank white canvas gives 0
     assert _png_std(a[0]) > 0.08
+
+
+def test_plot_bifurcation_has_one_legend_and_visible_markers(monkeypatch):
+    """One legend for the figure (not one per panel) naming both sweeps, and markers of
+    at least 4 px at 300 dpi (1 pt = 300/72 px)."""
+    import geardyn.plotting.bifurcation as bif
+
+    saved = {}
+    monkeypatch.setattr(bif, "save_figure", lambda fig, paths, dpi: saved.update(fig=fig))
+    plot_bifurcation([bifurcation_dataset(20, 10, regime="direction")] * 2, ["a", "b"], FIG, [])
+    fig = saved["fig"]
+    assert len(fig.legends) == 1 and all(ax.get_legend() is None for ax in fig.axes)
+    texts = [t.get_text() for t in fig.legends[0].get_texts()]
+    assert texts[:2] == ["up sweep", "down sweep"] and "chaos" in texts
+    sizes = [ln.get_markersize() for ax in fig.axes for ln in ax.get_lines()]
+    assert sizes and min(sizes) * 300 / 72 >= 4.0
+    # the x label once, under the bottom panel (both panels sweep the same parameter)
+    assert [ax.get_xlabel() for ax in fig.axes] == ["", "dimensionless speed Ω (–)"]
+    import matplotlib.pyplot as plt
+
+    plt.close(fig)
 
 
 def test_plot_bifurcation_panel_count_mismatch():

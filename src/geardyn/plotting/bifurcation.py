@@ -220,6 +220,9 @@ def plot_bifurcation(datasets: list[xr.Dataset], panels: list[str], figures_cfg:
             title = str(ds.attrs.get("panel_title", fixed_parameters_label(ds)))
             if title:
                 ax.set_title(title, loc="right")
+        for ax in axes[:-1, 0]:   # one x label when the panels share the swept parameter
+            if ax.get_xlabel() == axes[-1, 0].get_xlabel():
+                ax.set_xlabel("")
         points = [h for h in handles.values() if isinstance(h, Line2D) and h.get_marker() != "None"]
         rest = [h for h in handles.values() if h not in points]
         fig.legend(handles=points + rest, loc="outside lower center",

@@ -44,10 +44,10 @@ def _sample_spacing(time: np.ndarray) -> float:
 
 def map_limits(points: np.ndarray, attractor: np.ndarray,
                min_span: float = MAP_MIN_SPAN) -> tuple[float, float]:
-    """Axis limits of one Poincaré-map coordinate: the points' range with a 5 % margin,
+    """Axis limits of one Poincaré-map coordinate: the points' range with 15 % margins,
     widened about its centre to at least ``min_span`` × the attractor's range."""
     lo, hi = float(np.min(points)), float(np.max(points))
-    span = max(1.1 * (hi - lo), min_span * float(np.ptp(attractor)))
+    span = max(1.3 * (hi - lo), min_span * float(np.ptp(attractor)))
     if span == 0.0:   # a fixed point of a constant trajectory
         span = max(abs(lo), 1.0) * min_span
     mid = 0.5 * (lo + hi)
