@@ -7,6 +7,10 @@ min_version("9.11")
 configfile: "config/config.yaml"
 
 
+# The report's landing page (what the study is); captions: workflow/report/<name>.rst.
+report: "workflow/report/workflow.rst"
+
+
 from geardyn.config import validate_config
 
 # Validate (and fill defaults) before any job is scheduled; errors name key, value, allowed.

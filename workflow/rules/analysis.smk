@@ -7,12 +7,9 @@ rule regimes:
     input:
         [f"{OUT}/datasets/bifurcation_{s}.nc" for s in SWEEPS],
     output:
-        regimes=report(f"{OUT}/tables/regimes.csv", caption="../report/regimes.rst",
-                       category="Tables"),
-        paper=report(f"{OUT}/tables/regimes_vs_paper.csv",
-                     caption="../report/regimes_vs_paper.rst", category="Tables"),
-        disagreements=report(f"{OUT}/tables/indicator_disagreements.csv",
-                             caption="../report/indicator_disagreements.rst", category="Tables"),
+        regimes=report_item(f"{OUT}/tables/regimes.csv", "regimes"),
+        paper=report_item(f"{OUT}/tables/regimes_vs_paper.csv", "regimes_vs_paper"),
+        disagreements=report_item(f"{OUT}/tables/indicator_disagreements.csv", "indicator_disagreements"),
     params:
         code=code_digest("analysis"),
     log:

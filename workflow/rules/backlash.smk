@@ -27,8 +27,7 @@ rule table1:
     input:
         f"{OUT}/intermediate/fractal_backlash.nc",
     output:
-        csv=report(f"{OUT}/tables/table1_mean_backlash.csv", caption="../report/table1.rst",
-                   category="Tables"),
+        csv=report_item(f"{OUT}/tables/table1_mean_backlash.csv", "table1"),
         nc=f"{OUT}/tables/table1_mean_backlash.nc",
     params:
         code=code_digest("backlash.py"),
@@ -51,8 +50,7 @@ rule fig03:
         f"{OUT}/intermediate/fractal_backlash.nc",
     output:
         pdf=f"{OUT}/figures/fig03_fractal_backlash.pdf",
-        png=report(f"{OUT}/figures/fig03_fractal_backlash.png", caption="../report/fig03.rst",
-                   category="Figures"),
+        png=report_item(f"{OUT}/figures/fig03_fractal_backlash.png", "fig03"),
     params:
         figures=section("figures")["figures"],
         code=code_digest("plotting/fig03.py", "plotting/common.py"),

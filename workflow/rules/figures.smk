@@ -1,5 +1,6 @@
 # Bifurcation figures (Figs. 9, 11, 13) and panel figures (Figs. 10, 12, 14).
 # Helpers (FIGURE_NAMES, figure_members, figure_files): common.smk.
+from geardyn.plotting.bifurcation import scalars_label
 
 for _fig in ("fig09", "fig11", "fig13"):
     _names = figure_members(SWEEPS, _fig)
@@ -17,8 +18,10 @@ for _fig in ("fig09", "fig11", "fig13"):
             **figure_files(_fig),
         params:
             panels=[SWEEPS[n]["panel"] for n in _names],
+            # for the caption (workflow/report/<fig>.rst): each panel's fixed values
+            titles=[scalars_label(SWEEPS[n]["set"], skip=SWEEPS[n]["parameter"]) for n in _names],
             figures=config["figures"],
-            code=code_digest("plotting/bifurcation.py", "plotting/common.py"),
+            code=code_digest("plotting/bifurcation.py", "plotting/common.py", "io.py"),
         log:
             log_path(_fig),
         threads: 1
@@ -49,6 +52,7 @@ for _fig in ("fig10", "fig12", "fig14"):
             **figure_files(_fig),
         params:
             panels=[CASES[n]["panel"] for n in _names],
+            titles=[scalars_label(CASES[n]["set"]) for n in _names],
             figures=config["figures"],
             code=code_digest("plotting/panels.py", "plotting/common.py", "analysis/spectrum.py"),
         log:

@@ -30,8 +30,7 @@ rule fig06:
         f"{OUT}/intermediate/friction_table.nc",
     output:
         pdf=f"{OUT}/figures/fig06_friction.pdf",
-        png=report(f"{OUT}/figures/fig06_friction.png", caption="../report/fig06.rst",
-                   category="Figures"),
+        png=report_item(f"{OUT}/figures/fig06_friction.png", "fig06"),
     params:
         figures=section("figures")["figures"],
         code=code_digest("plotting/fig06.py", "plotting/common.py"),

@@ -30,8 +30,7 @@ rule fig08:
         f"{OUT}/intermediate/mesh_stiffness.nc",
     output:
         pdf=f"{OUT}/figures/fig08_mesh_stiffness.pdf",
-        png=report(f"{OUT}/figures/fig08_mesh_stiffness.png", caption="../report/fig08.rst",
-                   category="Figures"),
+        png=report_item(f"{OUT}/figures/fig08_mesh_stiffness.png", "fig08"),
     params:
         figures=section("figures")["figures"],
         code=code_digest("plotting/fig08.py", "plotting/common.py"),

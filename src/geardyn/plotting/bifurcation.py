@@ -76,9 +76,15 @@ def fixed_parameters_label(ds: xr.Dataset) -> str:
         sweep = json.loads(ds.attrs["config_json"])["sweeps"][ds.attrs["sweep"]]
     except (KeyError, TypeError, ValueError):
         return ""
+    return scalars_label(sweep.get("set", {}), skip=ds.attrs.get("parameter"))
+
+
+def scalars_label(values: Mapping[str, float], skip: str | None = None) -> str:
+    """'Ω = 2.40, μ0 = 0.05, b_h = 11 µm' for config ``set`` values (SI), in the display
+    units of PARAMETER_DISPLAY, leaving out ``skip`` (a sweep's own parameter)."""
     parts = []
-    for key, value in sweep.get("set", {}).items():
-        if key == ds.attrs.get("parameter"):
+    for key, value in values.items():
+        if key == skip:
             continue
         if key in PARAMETER_DISPLAY:
             _, _, factor, symbol, fmt = PARAMETER_DISPLAY[key]
