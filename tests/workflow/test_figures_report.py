@@ -62,10 +62,11 @@ DPI = 300  # figures.dpi default (workflow/schemas/figures.schema.yaml), config/
 # figure and well above a blank or nearly blank one.  Empty *data* is caught by the colour
 # checks below (down-sweep points, Poincaré points), not by the variance.
 MIN_VARIANCE = 5.0e-3
-# matplotlib's tab:orange (down sweep, plotting/bifurcation.py) and pure red (Poincaré
+# The down-sweep blue (DOWN_COLOR of plotting/bifurcation.py) and pure red (Poincaré
 # points, figures.poincare_color); a pixel "has" the colour within 40/255 per channel.
-ORANGE, RED, COLOR_TOL = (255, 127, 14), (255, 0, 0), 40
-MIN_COLORED_PIXELS = 20  # a few markers of 2-3 px diameter at 300 dpi
+BLUE, RED, COLOR_TOL = (0, 114, 178), (255, 0, 0), 40
+MIN_COLORED_PIXELS = 20  # a few markers of 5-7 px diameter at 300 dpi
+LEGEND_FRACTION = 0.08  # bottom share of a bifurcation figure's height: the one legend
 
 
 def _png_chunks(path: Path) -> dict[bytes, bytes]:
@@ -136,14 +137,14 @@ def test_no_figure_is_blank(reference_run):
 
 @pytest.mark.parametrize("fig", BIFURCATION)
 def test_bifurcation_panels_show_both_sweep_directions(reference_run, fig):
-    """Each of the three stacked panels holds down-sweep points in orange inside its axes
-    (the left 80 % of the width; the legend with its orange marker is to the right)."""
+    """Each of the three stacked panels holds down-sweep points in blue inside its axes
+    (above the figure's legend, whose blue marker is at the bottom)."""
     rgb = _rgb(reference_run / "figures" / f"{FIGURES[fig]}.png")
-    h, w = rgb.shape[:2]
+    h = int((1.0 - LEGEND_FRACTION) * rgb.shape[0])
     for k, letter in enumerate("abc"):
-        strip = rgb[k * h // 3:(k + 1) * h // 3, : int(0.8 * w)]
-        n = _count_color(strip, ORANGE)
-        assert n >= MIN_COLORED_PIXELS, f"{fig}({letter}): {n} orange (down-sweep) pixels in the axes"
+        strip = rgb[k * h // 3:(k + 1) * h // 3]
+        n = _count_color(strip, BLUE)
+        assert n >= MIN_COLORED_PIXELS, f"{fig}({letter}): {n} blue (down-sweep) pixels in the axes"
         dark = int((strip.max(axis=-1) < 60).sum())
         assert dark >= MIN_COLORED_PIXELS, f"{fig}({letter}): {dark} dark pixels (axes, up-sweep points)"
 
@@ -306,7 +307,7 @@ class HeadlessChromium:
 
 
 # Navigate the report like a reader: wait for the React app, click "Figures" in the menu,
-# then the eye button of each figure's row; the app then shows an <img> whose src is the
+# then the eye button of each figure's row (found by its labels); the app then shows an <img> whose src is the
 # figure's data URI.  Record whether that image decoded, its pixel and on-screen size.
 SHOW_EVERY_FIGURE_JS = r"""
 (async () => {
@@ -324,8 +325,12 @@ SHOW_EVERY_FIGURE_JS = r"""
   const paths = Object.values(categories["Figures"]).flat();
   const shown = {};
   for (const path of paths) {
-    const row = await until(() => [...document.querySelectorAll("#app tr")].find(
-        tr => tr.querySelector("td") && tr.querySelector("td").textContent.trim() === path));
+    // a labelled entry's row shows its label values (workflow/rules/common.smk REPORT_ITEMS)
+    const cells = results[path].labels ? Object.values(results[path].labels) : [path];
+    const row = await until(() => [...document.querySelectorAll("#app tr")].find(tr => {
+        const tds = [...tr.querySelectorAll("td")].map(td => td.textContent.trim());
+        return cells.every((c, i) => tds[i] === c);
+    }));
     if (!row) { shown[path] = {error: "no row in the Figures table"}; continue; }
     row.querySelector("td:last-child a").click();
     const img = await until(() => [...document.images].find(i => i.getAttribute("src") === results[path].data_uri));

@@ -111,22 +111,23 @@ def figure_files(fig):
 
 
 # ---- report -----------------------------------------------------------------------
-# Entries of report.html: name -> (category, paper item, what it shows); the caption of
+# Entries of report.html: name -> (category, paper item, what it shows; the app sorts
+# entries as text, hence "Fig. 03"); the caption of
 # each is the Jinja template workflow/report/<name>.rst (it reads snakemake.config).
 REPORT_ITEMS = {
-    "fig03": ("Figures", "Fig. 3", "fractal backlash per fractal dimension D"),
-    "fig06": ("Figures", "Fig. 6", "friction coefficient against slide-to-roll ratio"),
-    "fig08": ("Figures", "Fig. 8", "time-varying mesh stiffness"),
-    "fig09": ("Figures", "Fig. 9", "bifurcation diagrams against the speed"),
+    "fig03": ("Figures", "Fig. 03", "fractal backlash per fractal dimension D"),
+    "fig06": ("Figures", "Fig. 06", "friction coefficient against slide-to-roll ratio"),
+    "fig08": ("Figures", "Fig. 08", "time-varying mesh stiffness"),
+    "fig09": ("Figures", "Fig. 09", "bifurcation diagrams against the speed"),
     "fig10": ("Figures", "Fig. 10", "response panels at several speeds"),
     "fig11": ("Figures", "Fig. 11", "bifurcation diagrams against the backlash"),
     "fig12": ("Figures", "Fig. 12", "response panels at several backlashes"),
     "fig13": ("Figures", "Fig. 13", "bifurcation diagrams against the friction coefficient"),
     "fig14": ("Figures", "Fig. 14", "response panels at several friction coefficients"),
     "table1": ("Tables", "Table 1", "mean half backlash per fractal dimension D"),
-    "regimes": ("Tables", "Figs. 9, 11, 13", "regime intervals per sweep and direction"),
-    "regimes_vs_paper": ("Tables", "Figs. 9, 11, 13", "the paper's regime statements beside ours"),
-    "indicator_disagreements": ("Tables", "Figs. 9, 11, 13",
+    "regimes": ("Tables", "Figs. 09, 11, 13", "regime intervals per sweep and direction"),
+    "regimes_vs_paper": ("Tables", "Figs. 09, 11, 13", "the paper's regime statements beside ours"),
+    "indicator_disagreements": ("Tables", "Figs. 09, 11, 13",
                                 "values whose regime indicators disagree"),
 }
 
