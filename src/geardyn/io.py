@@ -56,7 +56,7 @@ PAPER_REFERENCE = (
 _PACKAGES = ("numpy", "scipy", "numba", "xarray", "netCDF4", "matplotlib", "snakemake")
 # Dimension of a string label coordinate on disk (see module docstring).
 LABEL_DIM_SUFFIX = "_index"
-# Files written before labels were stored as strings marked their integer flags so.
+# Older files hold labels as integer CF flags marked by this attribute (still read).
 _LEGACY_LABELS_ATTR = "geardyn_labels"
 _COMPRESSION = {"zlib": True, "complevel": 4, "shuffle": True, "fletcher32": True}
 
