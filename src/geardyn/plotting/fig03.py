@@ -41,7 +41,7 @@ def plot_fig03(ds: xr.Dataset, figures_cfg: Mapping | None, paths: Iterable[str 
             if i % ncols == 0:
                 ax.set_ylabel("$b_h$ (µm)")
             if i >= dims.size - ncols:
-                ax.set_xlabel("mesh phase φ (mesh periods)")
+                ax.set_xlabel(r"mesh phase $\varphi$ (–)")
         for ax in list(axes.flat)[dims.size:]:
             ax.set_visible(False)
         fig.tight_layout()
