@@ -173,7 +173,7 @@ def test_plot_bifurcation_deterministic_and_not_blank(tmp_path, regime):
 
 def test_plot_bifurcation_has_one_legend_and_visible_markers(monkeypatch):
     """One legend for the figure (not one per panel) naming both sweeps, and markers of
-    at least 4 px at 300 dpi (1 pt = 300/72 px)."""
+    at least 3.5 px at 300 dpi (1 pt = 300/72 px)."""
     import geardyn.plotting.bifurcation as bif
 
     saved = {}
@@ -184,7 +184,7 @@ def test_plot_bifurcation_has_one_legend_and_visible_markers(monkeypatch):
     texts = [t.get_text() for t in fig.legends[0].get_texts()]
     assert texts[:2] == ["up sweep", "down sweep"] and "chaos" in texts
     sizes = [ln.get_markersize() for ax in fig.axes for ln in ax.get_lines()]
-    assert sizes and min(sizes) * 300 / 72 >= 4.0
+    assert sizes and min(sizes) * 300 / 72 >= 3.5
     # the x label once, under the bottom panel (both panels sweep the same parameter)
     assert [ax.get_xlabel() for ax in fig.axes] == ["", "dimensionless speed Ω (–)"]
     import matplotlib.pyplot as plt

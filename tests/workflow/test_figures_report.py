@@ -65,7 +65,7 @@ MIN_VARIANCE = 5.0e-3
 # The down-sweep blue (DOWN_COLOR of plotting/bifurcation.py) and pure red (Poincaré
 # points, figures.poincare_color); a pixel "has" the colour within 40/255 per channel.
 BLUE, RED, COLOR_TOL = (0, 114, 178), (255, 0, 0), 40
-MIN_COLORED_PIXELS = 20  # a few markers of 5-7 px diameter at 300 dpi
+MIN_COLORED_PIXELS = 20  # a few markers of 4-5 px diameter at 300 dpi
 LEGEND_FRACTION = 0.08  # bottom share of a bifurcation figure's height: the one legend
 
 

@@ -30,10 +30,11 @@ UP_COLOR = "k"
 # Okabe-Ito blue: distinct from black and dark on every (light) regime band, the pink
 # chaos band included, also in grey-scale print.
 DOWN_COLOR = "#0072B2"
-# Marker diameters (pt): at 300 dpi the up points are 5 px, the down points beneath them
-# 7 px, so a down point hidden by an up point still shows as a blue rim.
-UP_MARKERSIZE = 1.2
-DOWN_MARKERSIZE = 1.7
+# Marker diameters (pt): at 300 dpi the up points are 3.8 px, the down points beneath them
+# 5.4 px, so a down point hidden by an up point still shows as a blue rim; larger ones
+# merge the 200 samples per value of a chaotic band into a solid blot.
+UP_MARKERSIZE = 0.9
+DOWN_MARKERSIZE = 1.3
 
 # Regime groups drawn as bands: (label, colour).  Period-n for n >= 4 share one colour.
 REGIME_STYLE = {
