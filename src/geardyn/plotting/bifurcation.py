@@ -230,9 +230,11 @@ def plot_bifurcation(datasets: list[xr.Dataset], panels: list[str], figures_cfg:
         for ax in axes[:-1, 0]:   # one x label when the panels share the swept parameter
             if ax.get_xlabel() == axes[-1, 0].get_xlabel():
                 ax.set_xlabel("")
-        points = [h for h in handles.values() if isinstance(h, Line2D) and h.get_marker() != "None"]
-        rest = [h for h in handles.values() if h not in points]
-        fig.legend(handles=points + rest, loc="outside lower center",
+        # sweeps first, then the bands in REGIME_STYLE order, the strip note last
+        order = [f"{d} sweep" for d in ("up", "down")] + [v[0] for v in REGIME_STYLE.values()]
+        ranked = sorted(handles.values(), key=lambda h: order.index(h.get_label())
+                        if h.get_label() in order else len(order))
+        fig.legend(handles=ranked, loc="outside lower center",
                    ncol=min(len(handles), 6), markerscale=3, handlelength=1.2,
                    columnspacing=1.2)
         save_figure(fig, paths, dpi=figures_cfg.get("dpi", 300))
