@@ -36,7 +36,7 @@ def sample_dataset() -> xr.Dataset:
             "mesh_stiffness_mean": ((), 6.0e8, {"units": "N m-1", "long_name": "mean mesh stiffness"}),
         },
         coords={
-            "direction": ("direction", ["up", "down"], {"units": "1", "long_name": "continuation direction"}),
+            "direction": ("direction", ["up", "down"], {"long_name": "continuation direction"}),
             "omega": ("omega", omega, {"units": "1", "long_name": "dimensionless mesh frequency"}),
             "period": ("period", np.arange(4, dtype=np.int32), {"units": "1", "long_name": "recorded mesh period index"}),
         },
@@ -82,8 +82,9 @@ def test_global_and_provenance_attributes(tmp_path):
     with netCDF4.Dataset(path) as nc:
         attrs = {k: nc.getncattr(k) for k in nc.ncattrs()}
         for name, var in nc.variables.items():
-            # CF-1.11 §3.1/§3.2: every variable carries units and long_name.
-            assert var.getncattr("units") and var.getncattr("long_name"), name
+            # CF-1.11 §3.1/§3.2: every variable carries long_name, every number units.
+            assert var.getncattr("long_name"), name
+            assert var.dtype is str or var.getncattr("units"), name
             if var.ndim > 0 and var.dtype is not str and var.dtype.kind in "biuf":
                 filt = var.filters()
                 assert filt["zlib"] and filt["shuffle"] and filt["fletcher32"], (name, filt)

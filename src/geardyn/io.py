@@ -3,8 +3,8 @@
 Every dataset geardyn produces goes through :func:`write_dataset`, which
 
 * refuses a variable or coordinate without a non-empty string ``units`` and
-  ``long_name`` (``"1"`` is the unit of a dimensionless quantity, CF-1.11 §3.1), so no
-  dataset leaves without them;
+  ``long_name`` (``"1"`` is the unit of a dimensionless quantity, CF-1.11 §3.1; string
+  labels need only ``long_name``), so no dataset leaves without them;
 * adds the global CF attributes (``Conventions``, ``title``, ``institution``, ``source``,
   ``history``, ``references``; CF-1.11 §2.6.2) and the provenance: geardyn version, git
   commit, the config subtree used (JSON), solver settings (JSON), package versions and
@@ -104,10 +104,11 @@ def _to_json(value: Mapping[str, Any] | None) -> str:
 
 
 def _check_cf(ds: xr.Dataset) -> None:
-    """Every variable and coordinate needs non-empty string ``units`` and ``long_name``."""
+    """Every variable and coordinate needs non-empty string ``units`` and ``long_name``
+    (string labels only ``long_name``: a unit means nothing for them, CF-1.11 §3.1)."""
     problems = []
     for name, var in {**ds.coords, **ds.data_vars}.items():
-        for attr in ("units", "long_name"):
+        for attr in ("long_name",) if var.dtype.kind in "USO" else ("units", "long_name"):
             value = var.attrs.get(attr)
             if value is None:
                 problems.append(f"{name}: no {attr}")

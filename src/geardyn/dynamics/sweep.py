@@ -152,13 +152,13 @@ def _sweep_dataset(base, sweep, name, values, index, directions, poincare, stats
     ds = xr.Dataset(
         coords={
             "direction": ("direction", list(directions),
-                          {"long_name": "continuation direction of the sweep", "units": "1"}),
+                          {"long_name": "continuation direction of the sweep"}),
             "value": ("value", index.astype(np.int32),
                       {"long_name": "index of the swept parameter value", "units": "1"}),
             "period": ("period", np.arange(poincare.shape[2], dtype=np.int32),
                        {"long_name": "recorded mesh period (Poincare sample index)", "units": "1"}),
             "state": ("state", list(STATE_NAMES),
-                      {"long_name": "state variable of eq. (37)", "units": "1"}),
+                      {"long_name": "state variable of eq. (37)"}),
             "parameter_value": ("value", np.asarray(values, float),
                                 {"long_name": long_name, "units": units}),
         })
@@ -264,8 +264,7 @@ def trajectory_dataset(model: GearModel, res, case: str, samples_per_period: int
                                                     "first recorded period", "units": "1"}),
         "period": ("period", np.arange(n_rec, dtype=np.int32),
                    {"long_name": "recorded mesh period", "units": "1"}),
-        "state": ("state", list(STATE_NAMES), {"long_name": "state variable of eq. (37)",
-                                               "units": "1"}),
+        "state": ("state", list(STATE_NAMES), {"long_name": "state variable of eq. (37)"}),
     })
     for k, name in enumerate(STATE_NAMES):
         ds[name] = ("mesh_time", CubicSpline(t_grid, traj[:, k])(t),
