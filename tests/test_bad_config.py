@@ -1,5 +1,5 @@
 """Bad configurations fail before any job runs, with a message naming the key, the value
-and what is allowed (issue 10).
+and what is allowed.
 
 The table goes through :func:`geardyn.config.validate_config`, the function the
 Snakefile calls before scheduling; three cases also go through ``snakemake -n`` in a
@@ -54,7 +54,7 @@ S = "sweeps.bad_test"
 SUP = "dynamics.supports"
 # (id, changes, fragments that must all appear in the message).  The fragments name the
 # key (dotted path), the offending value as written, and what is allowed; the allowed
-# ranges come from workflow/schemas/*.schema.yaml and geardyn.geometry.GearPair.check.
+# ranges come from src/geardyn/schemas/*.schema.yaml and geardyn.geometry.GearPair.check.
 CASES = [
     # -- non-positive stiffness, masses (density), damping ---------------------------------
     ("youngs_modulus_zero", {"material.youngs_modulus": 0.0},
@@ -151,7 +151,7 @@ CASES = [
     ("friction_negative", {"friction.coefficient": -0.1},
      ["friction.coefficient", "-0.1", ">= 0"]),
     ("figure_dpi_too_low", {"figures.dpi": 10}, ["figures.dpi", "10", ">= 50"]),
-    # -- record extension (docs/analysis.md §4.3) ----------------------------------------------
+    # -- record extension (docs/analysis.md, "Record extension") ----------------------------------------------
     ("extend_record_not_increasing", {"analysis.extend_record": [200, 100]},
      ["analysis.extend_record", "[200, 100]", "strictly increasing"]),
     ("extend_record_not_longer_than_record",

@@ -1,17 +1,19 @@
-# Analysis stage (MODEL §7-§8): regime intervals per sweep and the comparison with the paper.
+# Analysis stage (docs/model.md#analysis, #paper-results): regime intervals per sweep and the comparison with the paper.
 
 
 rule regimes:
     message:
         "Regime intervals of every sweep and the comparison with the paper's statements"
     input:
-        [f"{OUT}/datasets/bifurcation_{s}.nc" for s in SWEEPS],
+        bifurcation=[stage_output("assemble_sweep", "bifurcation").format(sweep=s) for s in SWEEPS],
     output:
-        regimes=report_item(f"{OUT}/tables/regimes.csv", "regimes"),
-        paper=report_item(f"{OUT}/tables/regimes_vs_paper.csv", "regimes_vs_paper"),
-        disagreements=report_item(f"{OUT}/tables/indicator_disagreements.csv", "indicator_disagreements"),
+        regimes=report_item(stage_output("regimes", "regimes"), "regimes"),
+        paper=report_item(stage_output("regimes", "paper"), "regimes_vs_paper"),
+        disagreements=report_item(stage_output("regimes", "disagreements"),
+                                  "indicator_disagreements"),
     params:
-        code=code_digest("analysis"),
+        config=stage_config("regimes"),
+        code=stage_code("regimes"),
     log:
         log_path("regimes"),
     threads: 1
@@ -25,5 +27,4 @@ rule regimes:
 
 
 if SWEEPS:
-    register_target("regimes", [f"{OUT}/tables/regimes.csv", f"{OUT}/tables/regimes_vs_paper.csv",
-                                f"{OUT}/tables/indicator_disagreements.csv"])
+    register_target("regimes", [stage_output("regimes", k) for k in STAGES["regimes"].outputs])

@@ -21,7 +21,7 @@ for _fig in ("fig09", "fig11", "fig13"):
             # for the caption (workflow/report/<fig>.rst): each panel's fixed values
             titles=[scalars_label(SWEEPS[n]["set"], skip=SWEEPS[n]["parameter"]) for n in _names],
             figures=config["figures"],
-            code=code_digest("plotting/bifurcation.py", "plotting/common.py", "io.py"),
+            code=code_digest("geardyn.plotting.bifurcation"),
         log:
             log_path(_fig),
         threads: 1
@@ -54,7 +54,7 @@ for _fig in ("fig10", "fig12", "fig14"):
             panels=[CASES[n]["panel"] for n in _names],
             titles=[scalars_label(CASES[n]["set"]) for n in _names],
             figures=config["figures"],
-            code=code_digest("plotting/panels.py", "plotting/common.py", "analysis/spectrum.py"),
+            code=code_digest("geardyn.plotting.panels"),
         log:
             log_path(_fig),
         threads: 1
