@@ -43,3 +43,16 @@ def test_bad_input():
         amplitude_spectrum(np.ones(8), 0.0)
     with pytest.raises(ValueError, match="window"):
         amplitude_spectrum(np.ones(8), 4, window_name="kaiser")
+
+
+def test_odd_length_has_no_nyquist_bin():
+    """N odd: every bin but DC has a negative-frequency twin, the last one too.  A pure
+    sinusoid on the last bin, m = (N - 1)/2, reads its amplitude (closed form: a cos
+    sampled on a DFT bin, rectangular window, |X_m| = a N/2)."""
+    n = 2 * 64 + 1
+    m = (n - 1) // 2
+    k = np.arange(n)
+    x = 0.3 * np.cos(2 * np.pi * m * k / n + 0.4)
+    f, a = amplitude_spectrum(x, SPP, window_name="rectangular")
+    assert f.size == m + 1 and f[-1] == pytest.approx(m * SPP / n)
+    assert a[-1] == pytest.approx(0.3, rel=1e-12)
