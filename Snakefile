@@ -21,6 +21,9 @@ except ConfigError as _exc:
 config.clear()
 config.update(_study)
 
+# The report's landing page (what the study is); captions: workflow/report/<name>.rst.
+report: "workflow/report/workflow.rst"
+
 
 include: "workflow/rules/common.smk"
 

@@ -15,7 +15,7 @@ from matplotlib.image import imread
 
 from geardyn.plotting.bifurcation import (axis_label, plot_bifurcation, plot_bifurcation_axes,
                                           regime_group, regime_runs)
-from geardyn.plotting.panels import amplitude_spectrum, plot_panels
+from geardyn.plotting.panels import MAP_MIN_SPAN, map_limits, plot_case_row, plot_panels
 
 STATES = ["x_sp", "x_sp_velocity", "y_s", "y_s_velocity", "y_p", "y_p_velocity",
           "x_s", "x_s_velocity", "x_p", "x_p_velocity"]
@@ -60,19 +60,18 @@ def bifurcation_dataset(n_values=60, n_rec=40, regime="value", diverge_at=None):
     poincare = np.zeros((2, n_values, n_rec, len(STATES)))
     poincare[0, :, :, 0], poincare[1, :, :, 0] = up, down
     ds = xr.Dataset(
-        {"poincare": (("direction", "value", "period", "state"), poincare,
+        {"poincare": (("direction", "r", "period", "state"), poincare,
                       {"units": "1", "long_name": "Poincaré section"})},
-        coords={"direction": ["up", "down"], "value": np.arange(n_values),
-                "period": np.arange(n_rec), "state": STATES,
-                "parameter_value": ("value", r, {"units": "1", "long_name": "map parameter r"})},
+        coords={"direction": ["up", "down"], "r": ("r", r, {"units": "1", "long_name": "map parameter r"}),
+                "period": np.arange(n_rec), "state": STATES},
         attrs={"parameter": "r", "parameter_long_name": "dimensionless speed Ω",
                "parameter_units": "1"})
     attrs = {"units": "1", "long_name": "regime", "flag_values": FLAG_VALUES,
              "flag_meanings": FLAG_MEANINGS}
     if regime == "value":
-        ds["regime"] = ("value", _regime_codes(up), attrs)
+        ds["regime"] = ("r", _regime_codes(up), attrs)
     elif regime == "direction":
-        ds["regime"] = (("direction", "value"), np.stack([_regime_codes(up), _regime_codes(down)]), attrs)
+        ds["regime"] = (("direction", "r"), np.stack([_regime_codes(up), _regime_codes(down)]), attrs)
     return ds
 
 
@@ -99,26 +98,30 @@ def _png_std(path):
 
 
 # ---- helpers ------------------------------------------------------------------------------
-def test_amplitude_spectrum_recovers_sinusoid_amplitudes():
-    """A cos(2π f0 t) with f0 on a bin shows amplitude A at f0 after the Hann window's
-    coherent-gain correction 2/Σw (exact for on-bin tones; the Hann sidelobe leakage of
-    the other tone, 40 bins away, is < 1e-6)."""
-    dt, n = 1 / 64, 64 * 100
-    t = np.arange(n) * dt
-    x = 5.0 + 0.7 * np.cos(2 * np.pi * 3.0 * t) + 0.2 * np.sin(2 * np.pi * 0.5 * t)
-    f, a = amplitude_spectrum(x, dt)
-    assert f[np.argmax(a)] == pytest.approx(3.0, abs=1e-12)
-    assert a[np.argmin(abs(f - 3.0))] == pytest.approx(0.7, rel=1e-6)
-    assert a[np.argmin(abs(f - 0.5))] == pytest.approx(0.2, rel=1e-6)
-    assert a[0] < 1e-6                                   # mean removed (leakage only)
-    assert f[-1] == pytest.approx(32.0)                  # Nyquist = 1/(2 dt)
+def test_poincare_map_of_a_periodic_orbit_is_scaled_to_the_attractor():
+    """A period-1 orbit's section points differ by round-off (1e-11): the map's window is
+    MAP_MIN_SPAN of the attractor's extent (the phase portrait's), not the round-off."""
+    import matplotlib.pyplot as plt
+
+    ds = trajectory_dataset()
+    pc = ds["poincare"].values.copy()
+    pc[:, 0] = 1.2 + 1e-11 * np.sin(np.arange(pc.shape[0]))
+    pc[:, 1] = -0.5 + 1e-11 * np.cos(np.arange(pc.shape[0]))
+    ds["poincare"] = (("period", "state"), pc, ds["poincare"].attrs)
+    fig, axes = plt.subplots(1, 4)
+    plot_case_row(axes, ds)
+    (x0, x1), (y0, y1) = axes[1].get_xlim(), axes[1].get_ylim()
+    # attractor extent of trajectory_dataset: x in [-1.4, 1.4] at most, ptp from the data
+    assert x1 - x0 == pytest.approx(MAP_MIN_SPAN * np.ptp(ds["x_sp"].values), rel=1e-9)
+    assert y1 - y0 == pytest.approx(MAP_MIN_SPAN * np.ptp(ds["x_sp_velocity"].values), rel=1e-9)
+    assert x0 < 1.2 < x1 and y0 < -0.5 < y1
+    plt.close(fig)
 
 
-def test_amplitude_spectrum_rejects_bad_input():
-    with pytest.raises(ValueError, match="dt"):
-        amplitude_spectrum(np.ones(16), 0.0)
-    with pytest.raises(ValueError, match="1-D"):
-        amplitude_spectrum(np.ones((4, 4)), 0.1)
+def test_map_limits_keep_a_wide_cloud():
+    """A chaotic cloud wider than MAP_MIN_SPAN of the attractor keeps its own range (+30 %)."""
+    lo, hi = map_limits(np.array([0.0, 4.0]), np.array([-5.0, 5.0]))
+    assert (lo, hi) == pytest.approx((-0.6, 4.6))
 
 
 def test_regime_runs_tile_the_axis():
@@ -168,6 +171,27 @@ def test_plot_bifurcation_deterministic_and_not_blank(tmp_path, regime):
     assert _png_std(a[0]) > 0.08
 
 
+def test_plot_bifurcation_has_one_legend_and_visible_markers(monkeypatch):
+    """One legend for the figure (not one per panel) naming both sweeps, and markers of
+    at least 3.5 px at 300 dpi (1 pt = 300/72 px)."""
+    import geardyn.plotting.bifurcation as bif
+
+    saved = {}
+    monkeypatch.setattr(bif, "save_figure", lambda fig, paths, dpi: saved.update(fig=fig))
+    plot_bifurcation([bifurcation_dataset(20, 10, regime="direction")] * 2, ["a", "b"], FIG, [])
+    fig = saved["fig"]
+    assert len(fig.legends) == 1 and all(ax.get_legend() is None for ax in fig.axes)
+    texts = [t.get_text() for t in fig.legends[0].get_texts()]
+    assert texts[:2] == ["up sweep", "down sweep"] and "chaos" in texts
+    sizes = [ln.get_markersize() for ax in fig.axes for ln in ax.get_lines()]
+    assert sizes and min(sizes) * 300 / 72 >= 3.5
+    # the x label once, under the bottom panel (both panels sweep the same parameter)
+    assert [ax.get_xlabel() for ax in fig.axes] == ["", "dimensionless speed Ω (–)"]
+    import matplotlib.pyplot as plt
+
+    plt.close(fig)
+
+
 def test_plot_bifurcation_panel_count_mismatch():
     with pytest.raises(ValueError, match="panel labels"):
         plot_bifurcation([bifurcation_dataset()], ["a", "b"], FIG, [])
@@ -198,7 +222,7 @@ def test_plot_bifurcation_after_netcdf_round_trip(tmp_path):
     from geardyn.io import read_dataset, write_dataset
 
     ds = bifurcation_dataset(20, 10, regime="direction")
-    for name in ("direction", "value", "period", "state"):
+    for name in ("direction", "period", "state"):
         ds[name].attrs.update(units="1", long_name=name)
     path = write_dataset(ds, tmp_path / "bif.nc", title="synthetic bifurcation (plot test)")
     back = read_dataset(path)

@@ -7,12 +7,10 @@ rule regimes:
     input:
         bifurcation=[stage_output("assemble_sweep", "bifurcation").format(sweep=s) for s in SWEEPS],
     output:
-        regimes=report(stage_output("regimes", "regimes"), caption="../report/regimes.rst",
-                       category="Tables"),
-        paper=report(stage_output("regimes", "paper"),
-                     caption="../report/regimes_vs_paper.rst", category="Tables"),
-        disagreements=report(stage_output("regimes", "disagreements"),
-                             caption="../report/indicator_disagreements.rst", category="Tables"),
+        regimes=report_item(stage_output("regimes", "regimes"), "regimes"),
+        paper=report_item(stage_output("regimes", "paper"), "regimes_vs_paper"),
+        disagreements=report_item(stage_output("regimes", "disagreements"),
+                                  "indicator_disagreements"),
     params:
         config=stage_config("regimes"),
         code=stage_code("regimes"),

@@ -25,8 +25,7 @@ rule table1:
     input:
         unpack(stage_inputs("table1")),
     output:
-        csv=report(stage_output("table1", "csv"), caption="../report/table1.rst",
-                   category="Tables"),
+        csv=report_item(stage_output("table1", "csv"), "table1"),
         nc=stage_output("table1", "nc"),
     params:
         config=stage_config("table1"),
@@ -48,8 +47,7 @@ rule fig03:
         stage_output("fractal_backlash", "fractal_backlash"),
     output:
         pdf=f"{OUT}/figures/fig03_fractal_backlash.pdf",
-        png=report(f"{OUT}/figures/fig03_fractal_backlash.png", caption="../report/fig03.rst",
-                   category="Figures"),
+        png=report_item(f"{OUT}/figures/fig03_fractal_backlash.png", "fig03"),
     params:
         figures=section("figures")["figures"],
         code=code_digest("geardyn.plotting.fig03"),

@@ -28,8 +28,7 @@ rule fig06:
         stage_output("friction_table", "friction_table"),
     output:
         pdf=f"{OUT}/figures/fig06_friction.pdf",
-        png=report(f"{OUT}/figures/fig06_friction.png", caption="../report/fig06.rst",
-                   category="Figures"),
+        png=report_item(f"{OUT}/figures/fig06_friction.png", "fig06"),
     params:
         figures=section("figures")["figures"],
         code=code_digest("geardyn.plotting.fig06"),

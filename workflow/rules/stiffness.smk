@@ -28,8 +28,7 @@ rule fig08:
         stage_output("mesh_stiffness", "mesh_stiffness"),
     output:
         pdf=f"{OUT}/figures/fig08_mesh_stiffness.pdf",
-        png=report(f"{OUT}/figures/fig08_mesh_stiffness.png", caption="../report/fig08.rst",
-                   category="Figures"),
+        png=report_item(f"{OUT}/figures/fig08_mesh_stiffness.png", "fig08"),
     params:
         figures=section("figures")["figures"],
         code=code_digest("geardyn.plotting.fig08"),

@@ -46,15 +46,15 @@ def run_assemble_sweep(config, inputs, outputs, *, sweep, log=None, **_):
     """Join the chunks of one sweep and their indicators into its bifurcation dataset."""
     from ..dynamics.simulate import solver_settings
     from ..dynamics.stage import LABELS
-    from ..dynamics.sweep import assemble
+    from ..dynamics.sweep import assemble, by_parameter
     from .record_extension import with_indicators
 
     chunks, indicators = open_inputs(inputs, "chunks", "indicators")
-    ds = with_indicators(assemble(chunks), assemble(indicators))
+    ds = by_parameter(with_indicators(assemble(chunks), assemble(indicators)))
     ds.attrs.update({k: config["sweeps"][sweep][k] for k in LABELS})
     if log:
         log.info("assembled %d chunks, %d values; indicators agree on %.1f %%", len(chunks),
-                 ds.sizes["value"], 100 * float(ds["indicators_agree"].mean()))
+                 ds.sizes[ds.attrs["parameter"]], 100 * float(ds["indicators_agree"].mean()))
     write_output(ASSEMBLE_SWEEP, "bifurcation", ds, outputs, config=config,
                  solver=solver_settings(config), sweep=sweep)
     return {"bifurcation": ds}

@@ -74,7 +74,8 @@ def run_sweep(args) -> int:
                             {"chunks": chunks, "indicators": indicators},
                             {"bifurcation": args.out}, sweep=args.sweep)["bifurcation"]
     agree = 100 * float(ds["indicators_agree"].mean())
-    print(f"sweep {args.sweep}: {ds.sizes['value']} values x {ds.sizes['direction']} "
+    n_values = ds.sizes[ds.attrs["parameter"]]
+    print(f"sweep {args.sweep}: {n_values} values x {ds.sizes['direction']} "
           f"directions in {len(ks)} chunk(s), indicators agree on {agree:.1f} % -> {args.out}")
     return 0
 

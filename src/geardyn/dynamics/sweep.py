@@ -171,13 +171,13 @@ def _sweep_dataset(base, sweep, name, values, index, directions, poincare, stats
     ds = xr.Dataset(
         coords={
             "direction": ("direction", list(directions),
-                          {"long_name": "continuation direction of the sweep", "units": "1"}),
+                          {"long_name": "continuation direction of the sweep"}),
             "value": ("value", index.astype(np.int32),
                       {"long_name": "index of the swept parameter value", "units": "1"}),
             "period": ("period", np.arange(poincare.shape[2], dtype=np.int32),
                        {"long_name": "recorded mesh period (Poincare sample index)", "units": "1"}),
             "state": ("state", list(STATE_NAMES),
-                      {"long_name": "state variable of eq. (37)", "units": "1"}),
+                      {"long_name": "state variable of eq. (37)"}),
             "parameter_value": ("value", np.asarray(values, float),
                                 {"long_name": long_name, "units": units}),
         })
@@ -206,14 +206,16 @@ def _sweep_dataset(base, sweep, name, values, index, directions, poincare, stats
                                "units": "min-1"})
     ds.attrs.update({
         "sweep": name, "parameter": param, "parameter_long_name": long_name,
-        "parameter_units": units,
-        "dimensionless_groups_json": _groups_json(base),
+        "parameter_units": units, **_scale_attrs(base),
     })
     return ds
 
 
-def _groups_json(model: GearModel) -> str:
-    return json.dumps(model.groups(), sort_keys=True)
+def _scale_attrs(model: GearModel) -> dict:
+    """The scales of the dimensionless variables: b_c (with its unit) for plain readers,
+    all groups as JSON."""
+    return {"displacement_scale": model.displacement_scale, "displacement_scale_units": "m",
+            "dimensionless_groups_json": json.dumps(model.groups(), sort_keys=True)}
 
 
 def assemble(chunks: Sequence[xr.Dataset]) -> xr.Dataset:
@@ -224,6 +226,14 @@ def assemble(chunks: Sequence[xr.Dataset]) -> xr.Dataset:
     if not np.array_equal(idx, np.arange(idx.size)):
         raise ValueError("sweep chunks do not tile the value index 0..n-1")
     return ds
+
+
+def by_parameter(ds: xr.Dataset) -> xr.Dataset:
+    """The published layout of a sweep (or chunk) dataset: the swept parameter, named as
+    in the config (``omega``, ``half_backlash``, ...; SI values), is the dimension
+    coordinate in place of the integer ``value`` index that chunks are tiled by."""
+    param = ds.attrs["parameter"]
+    return ds.rename({"parameter_value": param}).swap_dims({"value": param}).drop_vars("value")
 
 
 # ---- single points and trajectories ----------------------------------------------------
@@ -272,8 +282,7 @@ def trajectory_dataset(model: GearModel, res, case: str, samples_per_period: int
                                                     "first recorded period", "units": "1"}),
         "period": ("period", np.arange(n_rec, dtype=np.int32),
                    {"long_name": "recorded mesh period", "units": "1"}),
-        "state": ("state", list(STATE_NAMES), {"long_name": "state variable of eq. (37)",
-                                               "units": "1"}),
+        "state": ("state", list(STATE_NAMES), {"long_name": "state variable of eq. (37)"}),
     })
     for k, name in enumerate(STATE_NAMES):
         ds[name] = ("mesh_time", CubicSpline(t_grid, traj[:, k])(t),
@@ -288,7 +297,6 @@ def trajectory_dataset(model: GearModel, res, case: str, samples_per_period: int
                      "flag_values": np.array([0, 1, 2], dtype=np.int8),
                      "flag_meanings": kernel.STATUS_MEANINGS})
     ds.attrs.update({"case": case, "omega": model.omega,
-                     "parameter_label": parameter_label(model),
-                     "dimensionless_groups_json": _groups_json(model),
+                     "parameter_label": parameter_label(model), **_scale_attrs(model),
                      "samples_per_period": samples_per_period})
     return ds
