@@ -156,41 +156,68 @@ def _osc_rhs(t, y, v, p, dy, dv):
 
 
 @numba.njit(cache=True)
-def dead_zone_oscillator_rk4(t0, y0, v0, n_periods, steps_per_period, params):
-    """RK4 of the 1-DOF backlash oscillator (state (x, x'), tangent vectors v (2, m)) over
-    ``n_periods`` forcing periods 2π/Ω from time t0; params = (ζ, F_m, F_a, κ, b, Ω).
-    Returns (t, y, v).  The grid is synchronous with the forcing period (the Poincaré
-    section τ = 0 mod 2π/Ω falls on it)."""
-    omega = params[5]
+def forced_rk4(rhs, t0, y0, v0, n_periods, steps_per_period, params):
+    """RK4 of a forced system y' = f(t, y) with tangent vectors v' = J(t, y) v (v of shape
+    (n, m)) over ``n_periods`` forcing periods 2π/Ω from time t0; Ω = params[-1] and
+    ``rhs(t, y, v, params, dy, dv)`` fills f and J v.  Returns (t, y, v).  The grid is
+    synchronous with the forcing period (the Poincaré section t = 0 mod 2π/Ω falls on it)."""
+    omega = params[params.shape[0] - 1]
     h = 2.0 * np.pi / omega / steps_per_period
+    n = y0.shape[0]
     y = y0.copy(); v = v0.copy(); m = v.shape[1]
-    k1 = np.empty(2); k2 = np.empty(2); k3 = np.empty(2); k4 = np.empty(2); yt = np.empty(2)
-    l1 = np.empty((2, m)); l2 = np.empty((2, m)); l3 = np.empty((2, m)); l4 = np.empty((2, m))
-    vt = np.empty((2, m))
+    k1 = np.empty(n); k2 = np.empty(n); k3 = np.empty(n); k4 = np.empty(n); yt = np.empty(n)
+    l1 = np.empty((n, m)); l2 = np.empty((n, m)); l3 = np.empty((n, m)); l4 = np.empty((n, m))
+    vt = np.empty((n, m))
     n_total = n_periods * steps_per_period
     for s in range(n_total):
         t = t0 + s * h
-        _osc_rhs(t, y, v, params, k1, l1)
-        for i in range(2):
+        rhs(t, y, v, params, k1, l1)
+        for i in range(n):
             yt[i] = y[i] + 0.5 * h * k1[i]
             for c in range(m):
                 vt[i, c] = v[i, c] + 0.5 * h * l1[i, c]
-        _osc_rhs(t + 0.5 * h, yt, vt, params, k2, l2)
-        for i in range(2):
+        rhs(t + 0.5 * h, yt, vt, params, k2, l2)
+        for i in range(n):
             yt[i] = y[i] + 0.5 * h * k2[i]
             for c in range(m):
                 vt[i, c] = v[i, c] + 0.5 * h * l2[i, c]
-        _osc_rhs(t + 0.5 * h, yt, vt, params, k3, l3)
-        for i in range(2):
+        rhs(t + 0.5 * h, yt, vt, params, k3, l3)
+        for i in range(n):
             yt[i] = y[i] + h * k3[i]
             for c in range(m):
                 vt[i, c] = v[i, c] + h * l3[i, c]
-        _osc_rhs(t + h, yt, vt, params, k4, l4)
-        for i in range(2):
+        rhs(t + h, yt, vt, params, k4, l4)
+        for i in range(n):
             y[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
             for c in range(m):
                 v[i, c] += h / 6.0 * (l1[i, c] + 2.0 * l2[i, c] + 2.0 * l3[i, c] + l4[i, c])
     return t0 + n_total * h, y, v
+
+
+def dead_zone_oscillator_rk4(t0, y0, v0, n_periods, steps_per_period, params):
+    """:func:`forced_rk4` of the 1-DOF backlash oscillator (state (x, x'), tangent vectors
+    v (2, m)); params = (ζ, F_m, F_a, κ, b, Ω).  Returns (t, y, v)."""
+    return forced_rk4(_osc_rhs, t0, y0, v0, n_periods, steps_per_period, params)
+
+
+# --- Forced Duffing oscillator  x'' + δ x' + α x + β x³ = γ cos(ω t)  (e.g. Nayfeh &
+# Mook, *Nonlinear Oscillations*, 1979, ch. 4; Guckenheimer & Holmes 1983, §2.2): smooth,
+# with period-1 folds (the jump of the frequency response) and period doublings.
+
+@numba.njit(cache=True)
+def _duffing_rhs(t, y, v, p, dy, dv):
+    delta, alpha, beta, gamma, omega = p[0], p[1], p[2], p[3], p[4]
+    dy[0] = y[1]
+    dy[1] = gamma * np.cos(omega * t) - delta * y[1] - alpha * y[0] - beta * y[0] ** 3
+    stiff = alpha + 3.0 * beta * y[0] * y[0]
+    for c in range(v.shape[1]):
+        dv[0, c] = v[1, c]
+        dv[1, c] = -stiff * v[0, c] - delta * v[1, c]
+
+
+def duffing_rk4(t0, y0, v0, n_periods, steps_per_period, params):
+    """:func:`forced_rk4` of the Duffing oscillator; params = (δ, α, β, γ, ω)."""
+    return forced_rk4(_duffing_rhs, t0, y0, v0, n_periods, steps_per_period, params)
 
 
 class DeadZoneOscillator:
@@ -220,3 +247,20 @@ class DeadZoneOscillator:
             _, y, _ = dead_zone_oscillator_rk4(0.0, y, empty, 1, self.steps, self.params)
             out[i] = y
         return out
+
+
+def section_map(rk4, params, index: int, steps_per_period: int):
+    """The Poincaré map (t = 0 mod 2π/Ω) of a forced reference system as ``step(x, λ) →
+    (P(x), ∂P/∂x)`` with parameter ``params[index]`` = λ (for :mod:`geardyn.continuation`);
+    ``rk4`` is :func:`duffing_rk4` or :func:`dead_zone_oscillator_rk4`."""
+    base = np.array(params, dtype=float)
+    n = 2
+
+    def step(x, lam):
+        p = base.copy()
+        p[index] = lam
+        _, y, v = rk4(0.0, np.ascontiguousarray(x, dtype=float), np.eye(n), 1,
+                      steps_per_period, p)
+        return y, v
+
+    return step
