@@ -1,0 +1,84 @@
+"""The gear model's Poincaré map and monodromy matrix against the kernel itself, and the
+continued period-1 branch against the brute-force sweep (config/test.yaml, Fig. 9b)."""
+
+import numpy as np
+import pytest
+
+from geardyn.config import load_config
+from geardyn.continuation.arclength import Continuation
+from geardyn.continuation.gear import GearPoincareMap
+from geardyn.continuation.shooting import shoot
+from geardyn.dynamics.parameters import GearModel
+from geardyn.dynamics.simulate import Integrator
+from geardyn.dynamics.sweep import sweep_chunk
+
+CONFIG = "config/test.yaml"
+
+
+@pytest.fixture(scope="module")
+def config():
+    return load_config(CONFIG)
+
+
+@pytest.fixture(scope="module")
+def model(config):
+    return GearModel.from_config(config).with_scalars(config["sweeps"]["fig09b"]["set"])
+
+
+@pytest.mark.parametrize("omega", [1.0, 2.0])
+def test_monodromy_against_kernel_finite_differences(config, model, omega):
+    # Ω = 1.0 and 2.0 lose contact every period (checked below), so split steps occur
+    pmap = GearPoincareMap(model, "omega", config["solver"])
+    m = model.with_scalar("omega", omega)
+    integ = Integrator(config["solver"], simd=False)
+    prepared = integ.prepare([m])
+
+    def kernel_map(x, n=1):  # the kernel's own Poincaré map, X_s, X_p at rest
+        y = np.zeros((1, 10))
+        y[0, :6] = x
+        return integ.run([m], y, n, 0, prepared=prepared).state[0, :6]
+
+    x = kernel_map(m.static_equilibrium()[:6], 200)
+    for n in (1, 2):
+        px, mono = pmap(x, omega, n)
+        assert np.array_equal(px, kernel_map(x, n))  # same bits as the kernel
+        eps = 1e-5
+        fd = np.column_stack([(kernel_map(x + eps * e, n) - kernel_map(x - eps * e, n))
+                              / (2 * eps) for e in np.eye(6)])
+        assert np.max(np.abs(mono - fd)) <= 1e-6 * np.max(np.abs(mono))
+    y = np.zeros((1, 10))
+    y[0, :6] = x
+    stats = integ.run([m], y, 0, 1, prepared=prepared).stats[0]
+    from geardyn.dynamics import kernel
+
+    assert stats[kernel.S_T_SEP] > 0.0  # contact loss: the dead zone is crossed
+
+
+def test_stable_branch_equals_sweep_period1_points(config, model):
+    # a converged brute-force sweep (long transient) over the period-1 range of Fig. 9b
+    cfg = load_config(CONFIG, ["solver.transient_periods=1500", "sweeps.fig09b.start=0.5",
+                               "sweeps.fig09b.stop=1.0", "sweeps.fig09b.points=5",
+                               "sweeps.fig09b.chunks=1", "sweeps.fig09b.directions=[up]"])
+    ds = sweep_chunk(cfg, "fig09b", 0)
+    values = ds["parameter_value"].values
+    points = ds["poincare"].values[0, :, -1, :6]
+    size = (ds["x_sp_max"] - ds["x_sp_min"]).values[0]
+    pmap = GearPoincareMap(model, "omega", config["solver"])
+    start = shoot(pmap, points[0], values[0])
+    branch = Continuation(pmap).run(start, (values[0], values[-1] + 0.01), ds=0.05,
+                                    ds_max=0.5)
+    assert branch.stop_reason == "parameter_bounds", branch.stop_reason
+    lam_b = branch.parameter
+    for lam, ref, s in zip(values, points, size):
+        # every pass of the branch through the sweep value (it folds: several), corrected
+        # at fixed λ from the interpolated branch; the stable one is the sweep's point
+        passes = np.flatnonzero((lam_b[:-1] - lam) * (lam_b[1:] - lam) <= 0.0)
+        orbits = []
+        for k in passes:
+            w = (lam - lam_b[k]) / (lam_b[k + 1] - lam_b[k]) if lam_b[k + 1] != lam_b[k] else 0.0
+            orbits.append(shoot(pmap, branch.points[k] + w * (branch.points[k + 1]
+                                                              - branch.points[k]), lam))
+        stable = [o for o in orbits if o.stable]
+        assert stable, f"no stable branch point at the sweep value {lam}"
+        err = min(np.max(np.abs(o.point - ref)) for o in stable)
+        assert err <= 1e-6 * s, (lam, err / s)
