@@ -22,6 +22,7 @@ _COMMAND_MODULES = [
     "geardyn.stiffness.cli",
     "geardyn.backlash_cli",
     "geardyn.archive",
+    "geardyn.continuation.cli",
 ]
 
 

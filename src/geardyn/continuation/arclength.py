@@ -106,13 +106,18 @@ class Continuation:
     # -- the branch ---------------------------------------------------------------------
     def run(self, start: Orbit, bounds: tuple[float, float], ds: float = 0.02,
             ds_min: float = 1e-5, ds_max: float = 0.1, max_points: int = 400,
-            direction: float = 1.0, orient=None) -> Branch:
+            direction: float = 1.0, orient=None, collapse_period: int | None = None) -> Branch:
         """Continue from ``start`` (an orbit of this period) while λ stays in ``bounds``.
 
         The first step goes towards increasing λ if ``direction`` > 0, or along the
-        (d+1)-vector ``orient`` (scaled u coordinates) if given."""
+        (d+1)-vector ``orient`` (scaled u coordinates) if given.  ``collapse_period`` m
+        (a divisor of the period): stop before the orbit, having grown away from it, passes
+        through a period-m orbit (Pᵐ(x) − x reverses direction): a period doubling of the
+        period-m branch, where a doubled branch ends (else it would run on along its twin,
+        the same orbit shifted by m periods).  A branch that returns to its start closes."""
         lo, hi = sorted(float(b) for b in bounds)
         u = np.append(start.point, start.parameter / self.scale)
+        u_start = u.copy()
         _, jac, m = self._system(u)
         if orient is None:
             orient = np.zeros(u.size); orient[-1] = np.sign(direction) or 1.0
@@ -120,6 +125,9 @@ class Continuation:
         lams, pts, mus, bifs = [start.parameter], [start.point.copy()], [multipliers(m)], []
         psi = bifurcation_functions(m)
         reason = "max_points"
+        if collapse_period:
+            d = self._offset(u, collapse_period)
+            r0 = grown = float(np.max(np.abs(d)))
         while len(lams) < max_points:
             try:
                 u_new, jac_new, m_new, its = self.correct(u + ds * t, t)
@@ -137,6 +145,12 @@ class Continuation:
                 reason = "parameter_bounds"
                 break
             psi_new = bifurcation_functions(m_new)
+            if collapse_period:
+                d_new = self._offset(u_new, collapse_period)
+                if grown > 2.0 * r0 and np.dot(d_new, d) < 0.0:
+                    reason = f"collapsed_to_period_{collapse_period}"
+                    break
+                d, grown = d_new, max(grown, float(np.max(np.abs(d_new))))
             for kind in KINDS:
                 if psi[kind] * psi_new[kind] < 0.0:
                     b = self._locate(kind, u, t, u_new, len(lams))
@@ -144,8 +158,15 @@ class Continuation:
                         bifs.append(b)
             u, t, m, psi = u_new, t_new, m_new, psi_new
             lams.append(self._lam(u)); pts.append(u[:-1].copy()); mus.append(multipliers(m))
+            if len(lams) > 3 and np.linalg.norm(u - u_start) < 0.5 * ds:
+                reason = "closed_loop"
+                break
             ds = min(ds * 1.5, ds_max) if its <= 3 else (ds / 1.5 if its >= 6 else ds)
         return Branch(self.period, np.array(lams), np.array(pts), np.array(mus), bifs, reason)
+
+    def _offset(self, u, m: int) -> np.ndarray:
+        """Pᵐ(x) − x at the point u: how far its orbit is from a period-m one."""
+        return iterate(self.step, u[:-1], self._lam(u), m)[0] - u[:-1]
 
     def _locate(self, kind, u_a, t_a, u_b, index):
         """Zero of ψ_kind on the arclength between two branch points (Brent)."""
