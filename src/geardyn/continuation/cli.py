@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..cli import add_config_arguments, print_json
-from ..config import load_config, subtree
+from ..config import load_config
 from ..errors import ConfigError
 
 
@@ -70,9 +70,8 @@ def run_orbit(args) -> int:
 
 
 def run_continue(args) -> int:
-    from ..dynamics.cli import MODEL_SECTIONS, _upstream, solver_settings
-    from ..io import write_dataset
-    from .sweep import SETTINGS, continue_sweep
+    from ..dynamics.cli import _upstream
+    from .sweep import continue_sweep, write_continuation
 
     config = load_config(args.config, args.set)
     if args.sweep not in config["sweeps"]:
@@ -81,8 +80,5 @@ def run_continue(args) -> int:
     _check_period("--max-period", args.max_period)
     ds = continue_sweep(config, args.sweep, _upstream(args.mesh_stiffness),
                         _upstream(args.friction_table), args.max_period)
-    write_dataset(ds, args.out, title=f"Continued periodic orbits, sweep {args.sweep}",
-                  config={**subtree(config, *MODEL_SECTIONS), "sweep": config["sweeps"][args.sweep]},
-                  solver={**solver_settings(config), "continuation": SETTINGS,
-                          "max_period": args.max_period})
+    write_continuation(ds, args.out, config, args.sweep, args.max_period)
     return 0

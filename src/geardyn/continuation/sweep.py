@@ -81,6 +81,19 @@ def continue_sweep(config: Mapping, name: str, mesh_stiffness=None, friction_tab
     return branches_dataset(branches, parents, sweep, name)
 
 
+def write_continuation(ds: xr.Dataset, path, config: Mapping, name: str,
+                       max_period: int = 2):
+    """Write a :func:`continue_sweep` dataset with its provenance (CLI and workflow)."""
+    from ..dynamics.cli import MODEL_SECTIONS, solver_settings
+    from ..io import write_dataset
+    from ..config import subtree
+
+    return write_dataset(ds, path, title=f"Continued periodic orbits, sweep {name}",
+                         config={**subtree(config, *MODEL_SECTIONS), "sweep": config["sweeps"][name]},
+                         solver={**solver_settings(config), "continuation": SETTINGS,
+                                 "max_period": max_period})
+
+
 def _ends_at(branches, parents, k, bif) -> bool:
     """Whether a branch born on branch k already ended at the doubling ``bif`` (the two
     doublings that bound a period-2n bubble give the same branch): ``bif`` is the doubling

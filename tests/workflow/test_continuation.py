@@ -1,0 +1,30 @@
+"""The continuation rule on config/test.yaml (after the reference run, whose stiffness
+dataset it reuses): one sweep's continuation dataset, against the brute-force sweep."""
+
+import numpy as np
+
+from geardyn.io import read_dataset
+
+SWEEP = "fig09b"
+
+
+def test_continuation_dataset(workflow_repo, reference_run, snakemake_run):
+    target = f"results/ref/datasets/continuation_{SWEEP}.nc"
+    snakemake_run(workflow_repo, target, run="ref", cores=1)
+    ds = read_dataset(workflow_repo / target)
+    sweep = read_dataset(reference_run / "datasets" / f"bifurcation_{SWEEP}.nc")
+    assert ds.attrs["sweep"] == SWEEP and ds.attrs["parameter"] == "omega"
+    assert int(ds["branch_period"][0]) == 1
+    kinds = ds["bifurcation_kind"].attrs["flag_meanings"].split()
+    got = {kinds[k] for k in ds["bifurcation_kind"].values}
+    assert {"fold", "period_doubling"} <= got
+    # a period-2 branch was switched onto at a period doubling of the period-1 branch
+    assert np.any(ds["branch_period"].values == 2)
+    # the first sweep value: the branch starts on the sweep's period-1 attractor (same
+    # kernel arithmetic; the sweep's 60 transient periods converge there to ~1e-7 of the
+    # orbit size, docs/continuation.md)
+    first = ds["poincare"].values[0]
+    ref = sweep["poincare"].sel(direction="up").values[0, -1, :6]
+    size = float(sweep["x_sp_max"].sel(direction="up")[0] - sweep["x_sp_min"].sel(direction="up")[0])
+    assert np.max(np.abs(first - ref)) <= 1e-5 * size
+    assert "config_json" in ds.attrs and "continuation" in ds.attrs["solver_json"]

@@ -1,0 +1,32 @@
+# Continuation stage (docs/continuation.md): per sweep, the periodic orbits continued from
+# the period-1 orbit at the sweep's first value, with multipliers and bifurcation points.
+# Not part of `all`: run `snakemake continuation` (every sweep) or one dataset.
+
+rule continuation_sweep:
+    message:
+        "Sweep {wildcards.sweep}: continuing its periodic orbits"
+    input:
+        unpack(dynamics_inputs),
+    output:
+        f"{OUT}/datasets/continuation_{{sweep}}.nc",
+    params:
+        model=model_params(),
+        sweep=lambda w: SWEEPS[w.sweep],
+        code=code_digest(*DYNAMICS_MODULES, "continuation"),
+    log:
+        log_path("continuation_{sweep}"),
+    benchmark:
+        bench_path("continuation_{sweep}")
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=60,
+    conda:
+        CONDA_ENV
+    script:
+        "../scripts/continuation.py"
+
+
+rule continuation:
+    input:
+        [f"{OUT}/datasets/continuation_{s}.nc" for s in SWEEPS],
