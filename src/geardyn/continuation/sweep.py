@@ -31,12 +31,22 @@ COUPLED_NAMES = STATE_NAMES[:N_COUPLED]
 
 
 def attracting_orbit(pmap: GearPoincareMap, value: float, transient: int,
-                     period: int = 1) -> Orbit:
+                     period: int = 1, seeds: int = 20) -> Orbit:
     """The period-``period`` orbit reached from the static equilibrium after ``transient``
-    mesh periods (as a sweep's first value), refined by Newton shooting."""
+    mesh periods (as a sweep's first value), refined by Newton shooting.  If the motion
+    there is not periodic, Newton starts from each of the next ``seeds`` section points
+    in turn (it converges to an unstable orbit as well)."""
     x0 = pmap.model.with_scalar(pmap.parameter, value).static_equilibrium()[:N_COUPLED]
     x, _ = pmap(x0, value, transient)
-    return shoot(pmap, x, value, period, tol=SETTINGS["tol"])
+    error = None
+    for _ in range(seeds):
+        try:
+            return shoot(pmap, x, value, period, tol=SETTINGS["tol"])
+        except (ConvergenceError, np.linalg.LinAlgError) as exc:
+            error = exc
+        x, _ = pmap(x, value, period)
+    raise ConvergenceError(f"no period-{period} orbit found at {pmap.parameter} = {value!r} "
+                           f"from {seeds} points of the attractor: {error}")
 
 
 def continue_sweep(config: Mapping, name: str, mesh_stiffness=None, friction_table=None,
