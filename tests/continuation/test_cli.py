@@ -50,9 +50,13 @@ def test_continue_writes_cf_dataset(tmp_path):
     assert lam[0] == 0.5 and np.all((lam >= 0.5) & (lam <= 0.8))
     # the small hysteresis loop near Ω = 0.51: two folds, the middle part unstable
     kinds = ds["bifurcation_kind"].attrs["flag_meanings"].split()
-    got = [kinds[k] for k in ds["bifurcation_kind"].values]
-    assert got == ["fold", "fold"]
+    got = np.array([kinds[k] for k in ds["bifurcation_kind"].values])
+    assert list(got[got != "grazing"]) == ["fold", "fold"]
     mu = np.hypot(ds["bifurcation_multiplier_real"], ds["bifurcation_multiplier_imag"]).values
-    np.testing.assert_allclose(mu[:, 0], 1.0, atol=1e-6)
+    np.testing.assert_allclose(mu[got == "fold", 0], 1.0, atol=1e-6)
+    # and the grazing points on the way (contact loss from Ω ≈ 0.62), each naming its boundary
+    bounds = ds["bifurcation_boundary"].attrs["flag_meanings"].split()
+    names = [bounds[k] for k in ds["bifurcation_boundary"].values[got == "grazing"]]
+    assert "drive_contact_min" in names and "none" not in names
     for name in ds.variables:
         assert ds[name].attrs.get("units"), name

@@ -82,3 +82,36 @@ def test_stable_branch_equals_sweep_period1_points(config, model):
         assert stable, f"no stable branch point at the sweep value {lam}"
         err = min(np.max(np.abs(o.point - ref)) for o in stable)
         assert err <= 1e-6 * s, (lam, err / s)
+
+
+def test_grazing_onset_of_contact_loss(config, model):
+    # on Fig. 9b's period-1 branch the orbit first loses tooth contact near Ω = 0.62
+    from geardyn.continuation.arclength import GRAZING
+    from geardyn.continuation.sweep import attracting_orbit
+    from geardyn.dynamics import kernel
+
+    pmap = GearPoincareMap(model, "omega", config["solver"])
+    start = attracting_orbit(pmap, 0.55, 300)
+    branch = Continuation(pmap, monitors=pmap.grazing).run(start, (0.55, 0.65), ds=0.05,
+                                                           ds_max=0.5)
+    [graze] = [b for b in branch.bifurcations if b.kind == GRAZING]
+    assert graze.boundary == "drive_contact_min"
+    # independent: the orbit at the located Ω, shot and recorded at 4096 steps per period
+    # (32 x finer), touches δ = b_h: its minimum of δ − b_h is ~0 relative to its size
+    fine = dict(config["solver"], steps_per_period=4096)
+    fmap = GearPoincareMap(model, "omega", fine)
+    integ = Integrator(fine, simd=False)
+    sep = {}
+    for dl in (-1e-3, 0.0, 1e-3):
+        lam = graze.parameter + dl
+        m = model.with_scalar("omega", lam)
+        y = np.zeros((1, 10))
+        y[0, :6] = shoot(fmap, graze.point, lam).point
+        res = integ.run([m], y, 0, 1, record_trajectory=True)
+        tr = res.trajectory[0]
+        gap = tr[:, 0] + tr[:, 2] - tr[:, 4] - m.half_backlash
+        if dl == 0.0:
+            assert abs(gap.min()) <= 1e-4 * np.ptp(tr[:, 0])
+        sep[dl] = res.stats[0, kernel.S_T_SEP]
+    # the kernel's own separation time: none before the grazing point, some after it
+    assert sep[-1e-3] == 0.0 and sep[1e-3] > 0.0

@@ -8,8 +8,9 @@ corrects by Newton on {F(u) = 0, t·(u − u_pred) = 0}, so folds in λ pass smo
 Steps adapt to the Newton count and to the turn of the tangent (a guard against jumping
 to a neighbouring branch).  Between consecutive points a sign change of a test function
 (:mod:`.floquet`) is located by Brent's method on the arclength s ↦ ψ(u(s)), each
-evaluation a corrected point.  A period-doubling point seeds the period-2n branch
-(:func:`switch_period_doubling`).
+evaluation a corrected point; so are zeros of optional ``monitors`` (grazing test
+functions of the orbit, reported as kind ``grazing`` with the monitor's name).  A
+period-doubling point seeds the period-2n branch (:func:`switch_period_doubling`).
 """
 
 from __future__ import annotations
@@ -25,6 +26,9 @@ from .floquet import (FOLD, KINDS, NEIMARK_SACKER, PERIOD_DOUBLING, bifurcation_
                       critical_vector, is_neimark_sacker, multipliers)
 from .shooting import MapStep, Orbit, iterate, parameter_derivative
 
+GRAZING = "grazing"
+ALL_KINDS = KINDS + (GRAZING,)
+
 
 @dataclass
 class Bifurcation:
@@ -37,6 +41,7 @@ class Bifurcation:
     period: int
     index: int
     monodromy: np.ndarray = field(repr=False)
+    boundary: str = ""   # the monitor's name, for kind ``grazing``
 
 
 @dataclass
@@ -58,12 +63,21 @@ class Branch:
 class Continuation:
     """Continuation of the period-``period`` orbits of ``step`` (see :mod:`.shooting`).
 
-    tol: Newton tolerance on |F|∞ (relative to 1 + |x|∞); parameter_scale: s_λ."""
+    tol: Newton tolerance on |F|∞ (relative to 1 + |x|∞); parameter_scale: s_λ;
+    monitors: ``monitors(x, λ, period) → {name: value}``, further test functions."""
 
     def __init__(self, step: MapStep, period: int = 1, parameter_scale: float = 1.0,
-                 tol: float = 1e-10, max_newton: int = 8):
+                 tol: float = 1e-10, max_newton: int = 8, monitors=None):
         self.step, self.period = step, int(period)
         self.scale, self.tol, self.max_newton = float(parameter_scale), tol, max_newton
+        self.monitors = monitors
+
+    def _psi(self, u, m) -> dict[str, float]:
+        """The Floquet test functions of M and the monitors at u."""
+        psi = bifurcation_functions(m)
+        if self.monitors is not None:
+            psi.update(self.monitors(u[:-1], self._lam(u), self.period))
+        return psi
 
     # -- u = (x, λ/s_λ) -------------------------------------------------------------
     def _lam(self, u):
@@ -123,7 +137,7 @@ class Continuation:
             orient = np.zeros(u.size); orient[-1] = np.sign(direction) or 1.0
         t = self._tangent(jac, orient)
         lams, pts, mus, bifs = [start.parameter], [start.point.copy()], [multipliers(m)], []
-        psi = bifurcation_functions(m)
+        psi = self._psi(u, m)
         reason = "max_points"
         if collapse_period:
             d = self._offset(u, collapse_period)
@@ -144,14 +158,14 @@ class Continuation:
             if not lo <= self._lam(u_new) <= hi:
                 reason = "parameter_bounds"
                 break
-            psi_new = bifurcation_functions(m_new)
+            psi_new = self._psi(u_new, m_new)
             if collapse_period:
                 d_new = self._offset(u_new, collapse_period)
                 if grown > 2.0 * r0 and np.dot(d_new, d) < 0.0:
                     reason = f"collapsed_to_period_{collapse_period}"
                     break
                 d, grown = d_new, max(grown, float(np.max(np.abs(d_new))))
-            for kind in KINDS:
+            for kind in psi:
                 if psi[kind] * psi_new[kind] < 0.0:
                     b = self._locate(kind, u, t, u_new, len(lams))
                     if b is not None:
@@ -179,7 +193,7 @@ class Continuation:
             return cache[s]
 
         def psi(s):
-            return bifurcation_functions(point(s)[1])[kind]
+            return self._psi(*point(s))[kind]
 
         s_b = float(np.dot(t_a, u_b - u_a))
         try:
@@ -189,8 +203,11 @@ class Continuation:
         u, m = point(s)
         if kind == NEIMARK_SACKER and not is_neimark_sacker(m):
             return None
-        return Bifurcation(kind, self._lam(u), u[:-1].copy(), multipliers(m), self.period,
-                           index, m)
+        if kind in KINDS:
+            return Bifurcation(kind, self._lam(u), u[:-1].copy(), multipliers(m), self.period,
+                               index, m)
+        return Bifurcation(GRAZING, self._lam(u), u[:-1].copy(), multipliers(m), self.period,
+                           index, m, boundary=kind)
 
 
 def switch_period_doubling(step: MapStep, bif: Bifurcation, amplitude: float,
@@ -214,4 +231,4 @@ def switch_period_doubling(step: MapStep, bif: Bifurcation, amplitude: float,
 
 
 __all__ = ["Bifurcation", "Branch", "Continuation", "switch_period_doubling", "FOLD",
-           "PERIOD_DOUBLING", "NEIMARK_SACKER"]
+           "PERIOD_DOUBLING", "NEIMARK_SACKER", "GRAZING"]

@@ -32,6 +32,10 @@ from ..dynamics.tables import build_tables
 from ..errors import ConfigError
 
 N_COUPLED = 6  # X_sp, Y_s, Y_p and their velocities: the state indices 0..5
+# the switching functions δ − b̄_h, δ + b̄_h, Y_s ∓ b_sy, Y_p ∓ b_py: boundaries crossed
+# by contact loss (drive side), back-side contact and the four support-clearance impacts
+GRAZING_BOUNDARIES = ("drive_contact", "back_contact", "pinion_support_upper",
+                      "pinion_support_lower", "gear_support_upper", "gear_support_lower")
 
 
 _FD_STEP = 1e-7  # relative central-difference step across a split kernel step
@@ -61,14 +65,68 @@ def _shifted(y, k, d):
 
 
 @nb.njit(**kernel._JIT)
+def _hermite_extremes(g0, g1, d0, d1):
+    """(min, max) over s ∈ [0, 1] of the cubic Hermite p(0)=g0, p(1)=g1, p'(0)=d0,
+    p'(1)=d1 (end values and the zeros of the quadratic p')."""
+    lo, hi = min(g0, g1), max(g0, g1)
+    a = 6.0 * g0 + 3.0 * d0 - 6.0 * g1 + 3.0 * d1
+    b = -6.0 * g0 - 4.0 * d0 + 6.0 * g1 - 2.0 * d1
+    c = d0
+    if a != 0.0:
+        disc = b * b - 4.0 * a * c
+        if disc < 0.0:
+            return lo, hi
+        r = np.sqrt(disc)
+        roots = ((-b - r) / (2.0 * a), (-b + r) / (2.0 * a))
+    else:
+        roots = (-c / b if b != 0.0 else -1.0, -1.0)
+    for s in roots:
+        if 0.0 < s < 1.0:
+            s2 = s * s
+            s3 = s2 * s
+            v = ((2.0 * s3 - 3.0 * s2 + 1.0) * g0 + (s3 - 2.0 * s2 + s) * d0
+                 + (-2.0 * s3 + 3.0 * s2) * g1 + (s3 - s2) * d1)
+            lo, hi = min(lo, v), max(hi, v)
+    return lo, hi
+
+
+@nb.njit(inline="always", **kernel._JIT)
+def _switching(y, bh, p):
+    """The coupled dead zones' arguments minus/plus their half widths (δ ∓ b̄_h, Y_s ∓ b_sy,
+    Y_p ∓ b_py) and their rates dδ/dτ, Y_s′, Y_p′."""
+    delta = y[0] + y[2] - y[4]
+    return ((delta - bh, delta + bh, y[2] - p[kernel.P_BSY], y[2] + p[kernel.P_BSY],
+             y[4] - p[kernel.P_BPY], y[4] + p[kernel.P_BPY]), (y[1] + y[3] - y[5], y[3], y[5]))
+
+
+@nb.njit(**kernel._JIT)
+def _update_extremes(ext, ya, yb, bh_a, bh_b, hi, p):
+    """Widen ext (6, 2) by the step's extremes of the switching functions (cubic Hermite
+    in the step fraction; b̄_h linear across the step)."""
+    ga, va = _switching(ya, bh_a, p)
+    gb, vb = _switching(yb, bh_b, p)
+    dbh = bh_b - bh_a
+    for j in range(6):
+        sign = -1.0 if j == 0 else (1.0 if j == 1 else 0.0)
+        lo, hi_ = _hermite_extremes(ga[j], gb[j], hi * va[j // 2] + sign * dbh,
+                                    hi * vb[j // 2] + sign * dbh)
+        ext[j, 0] = min(ext[j, 0], lo)
+        ext[j, 1] = max(ext[j, 1], hi_)
+
+
+@nb.njit(**kernel._JIT)
 def poincare_monodromy(x0, tab, h, par, n_periods, locate):
     """Advance the coupled state x0 (6,) over ``n_periods`` mesh periods of trajectory 0
     of the tables (``tab`` (1, N, 3, Q), ``h`` (1, N), ``par`` (1, 16)); X_s, X_p start at
-    rest.  Returns (x (6,), M (6, 6) = ∂x/∂x0)."""
+    rest.  Returns (x (6,), M (6, 6) = ∂x/∂x0, extremes (6, 2)): the orbit's min and max of
+    δ − b̄_h, δ + b̄_h, Y_s − b_sy, Y_s + b_sy, Y_p − b_py, Y_p + b_py (grazing tests)."""
     p = _params(par, 0)
     y = (x0[0], x0[1], x0[2], x0[3], x0[4], x0[5], 0.0, 0.0, 0.0, 0.0)
     m = np.eye(N_COUPLED)
     jac = np.empty((N_COUPLED, N_COUPLED))
+    ext = np.empty((6, 2))
+    ext[:, 0] = np.inf
+    ext[:, 1] = -np.inf
     n_steps = h.shape[1]
     for _ in range(n_periods):
         for i in range(n_steps):
@@ -97,11 +155,12 @@ def poincare_monodromy(x0, tab, h, par, n_periods, locate):
                     _, vn = _rk4_tangent(y, v, hi, q0, qm, q1, p)
                     for k in range(N_COUPLED):
                         m[k, c] = vn[k]
+            _update_extremes(ext, y, yn, q0[3], q1[3], hi, p)
             y = yn
     x = np.empty(N_COUPLED)
     for k in range(N_COUPLED):
         x[k] = y[k]
-    return x, m
+    return x, m, ext
 
 
 class GearPoincareMap:
@@ -132,10 +191,22 @@ class GearPoincareMap:
                 self._cache.popitem(last=False)
         return self._cache[key]
 
-    def __call__(self, x, lam: float, n_periods: int = 1):
+    def _run(self, x, lam, n_periods):
         tab, h, par = self.tables(lam)
         return poincare_monodromy(np.ascontiguousarray(x, dtype=float), tab, h, par,
                                   int(n_periods), self.locate)
+
+    def __call__(self, x, lam: float, n_periods: int = 1):
+        return self._run(x, lam, n_periods)[:2]
+
+    def grazing(self, x, lam: float, n_periods: int = 1) -> dict[str, float]:
+        """Grazing test functions of the orbit through x: for each boundary of the coupled
+        dead zones (``GRAZING_BOUNDARIES``), the orbit's min and max of the switching
+        function; a zero means the orbit touches that boundary (contact loss, back-side
+        contact or a support impact begins or ends)."""
+        ext = self._run(x, lam, n_periods)[2]
+        return {f"{name}_{side}": float(ext[j, k]) for j, name in enumerate(GRAZING_BOUNDARIES)
+                for k, side in enumerate(("min", "max"))}
 
     def scale(self) -> float:
         """A typical size of the parameter (the arclength metric's s_λ): the displacement

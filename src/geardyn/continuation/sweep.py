@@ -18,9 +18,9 @@ import xarray as xr
 
 from ..dynamics.parameters import SCALAR_PARAMETERS, STATE_LONG_NAMES, STATE_NAMES, GearModel
 from ..errors import ConvergenceError
-from .arclength import Branch, Continuation, switch_period_doubling
-from .floquet import KINDS, PERIOD_DOUBLING
-from .gear import N_COUPLED, GearPoincareMap
+from .arclength import ALL_KINDS, Branch, Continuation, switch_period_doubling
+from .floquet import PERIOD_DOUBLING
+from .gear import GRAZING_BOUNDARIES, N_COUPLED, GearPoincareMap
 from .shooting import Orbit, shoot
 
 log = logging.getLogger(__name__)
@@ -28,6 +28,9 @@ log = logging.getLogger(__name__)
 SETTINGS = {"ds": 0.05, "ds_min": 1e-5, "ds_max": 0.5, "max_points": 2000, "tol": 1e-10,
             "switch_amplitude": 0.01}
 COUPLED_NAMES = STATE_NAMES[:N_COUPLED]
+# grazing test functions (GearPoincareMap.grazing), "none" for the other kinds
+BOUNDARY_FLAGS = ("none",) + tuple(f"{b}_{side}" for b in GRAZING_BOUNDARIES
+                                   for side in ("min", "max"))
 
 
 def attracting_orbit(pmap: GearPoincareMap, value: float, transient: int,
@@ -61,7 +64,7 @@ def continue_sweep(config: Mapping, name: str, mesh_stiffness=None, friction_tab
     bounds = (min(start, stop), max(start, stop))
     opts = {k: SETTINGS[k] for k in ("ds", "ds_min", "ds_max", "max_points")}
     first = attracting_orbit(pmap, start, int(config["solver"]["transient_periods"]))
-    primary = Continuation(pmap, 1, scale, SETTINGS["tol"]).run(
+    primary = Continuation(pmap, 1, scale, SETTINGS["tol"], monitors=pmap.grazing).run(
         first, bounds, direction=np.sign(stop - start), **opts)
     branches, parents = [primary], [-1]
     k = 0
@@ -74,7 +77,8 @@ def continue_sweep(config: Mapping, name: str, mesh_stiffness=None, friction_tab
             try:
                 orbit, orient = switch_period_doubling(pmap, bif, SETTINGS["switch_amplitude"],
                                                        scale, SETTINGS["tol"])
-                child = Continuation(pmap, orbit.period, scale, SETTINGS["tol"]).run(
+                child = Continuation(pmap, orbit.period, scale, SETTINGS["tol"],
+                                     monitors=pmap.grazing).run(
                     orbit, bounds, orient=orient, collapse_period=br.period, **opts)
             except ConvergenceError as exc:
                 log.warning("no period-%d branch at the doubling %s = %.6g: %s",
@@ -87,7 +91,7 @@ def continue_sweep(config: Mapping, name: str, mesh_stiffness=None, friction_tab
         log.info("branch %d: period %d, %d points, %s in [%.6g, %.6g], stop: %s; %s", b,
                  br.period, br.parameter.size, sweep["parameter"], br.parameter.min(),
                  br.parameter.max(), br.stop_reason,
-                 ", ".join(f"{x.kind} at {x.parameter:.6g}" for x in br.bifurcations))
+                 ", ".join(f"{x.boundary or x.kind} at {x.parameter:.6g}" for x in br.bifurcations))
     return branches_dataset(branches, parents, sweep, name)
 
 
@@ -127,8 +131,8 @@ def branches_dataset(branches: list[Branch], parents: list[int], sweep: Mapping,
     mu = np.concatenate([b.multipliers for b in branches])
     bifs = [(i, x) for i, b in enumerate(branches) for x in b.bifurcations]
     bmu = np.array([x.multipliers for _, x in bifs]).reshape(len(bifs), N_COUPLED)
-    flags = {"flag_values": np.arange(len(KINDS), dtype=np.int8),
-             "flag_meanings": " ".join(KINDS)}
+    flags = {"flag_values": np.arange(len(ALL_KINDS), dtype=np.int8),
+             "flag_meanings": " ".join(ALL_KINDS)}
     dimless = {"units": "1"}
     ds = xr.Dataset(coords={
         "state": ("state", list(COUPLED_NAMES),
@@ -154,9 +158,16 @@ def branches_dataset(branches: list[Branch], parents: list[int], sweep: Mapping,
                     {"long_name": "orbit stability (all multipliers inside the unit circle)",
                      "flag_values": np.array([0, 1], np.int8),
                      "flag_meanings": "unstable stable", **dimless})
-    ds["bifurcation_kind"] = ("bifurcation", np.array([KINDS.index(x.kind) for _, x in bifs],
+    ds["bifurcation_kind"] = ("bifurcation", np.array([ALL_KINDS.index(x.kind) for _, x in bifs],
                                                       np.int8),
                               {"long_name": "bifurcation type", **flags, **dimless})
+    ds["bifurcation_boundary"] = (
+        "bifurcation", np.array([BOUNDARY_FLAGS.index(x.boundary or "none") for _, x in bifs],
+                                np.int8),
+        {"long_name": "grazing: the dead-zone boundary the orbit touches and whether its "
+                      "minimum or maximum of the switching function does",
+         "flag_values": np.arange(len(BOUNDARY_FLAGS), dtype=np.int8),
+         "flag_meanings": " ".join(BOUNDARY_FLAGS), **dimless})
     ds["bifurcation_branch"] = ("bifurcation", np.array([i for i, _ in bifs], np.int32),
                                 {"long_name": "branch on which the bifurcation lies", **dimless})
     ds["bifurcation_parameter"] = ("bifurcation", np.array([x.parameter for _, x in bifs], float),
