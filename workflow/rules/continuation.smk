@@ -1,6 +1,7 @@
 # Continuation stage (docs/continuation.md): per sweep, the periodic orbits continued from
 # the period-1 orbit at the sweep's first value, with multipliers and bifurcation points.
-# Not part of `all`: run `snakemake continuation` (every sweep) or one dataset.
+# Not part of `all`: run `snakemake continuation` (every sweep), one dataset, or
+# `snakemake results/{run}/tables/bifurcation_points.csv`.
 
 rule continuation_sweep:
     message:
@@ -30,3 +31,25 @@ rule continuation_sweep:
 rule continuation:
     input:
         [f"{OUT}/datasets/continuation_{s}.nc" for s in SWEEPS],
+
+
+rule bifurcation_points:
+    message:
+        "Bifurcation points of every sweep's continuation beside the brute-force boundaries"
+    input:
+        continuation=[f"{OUT}/datasets/continuation_{s}.nc" for s in SWEEPS],
+        sweeps=[f"{OUT}/datasets/bifurcation_{s}.nc" for s in SWEEPS],
+    output:
+        f"{OUT}/tables/bifurcation_points.csv",
+    params:
+        code=code_digest("continuation/tables.py", "analysis"),
+    log:
+        log_path("bifurcation_points"),
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    conda:
+        CONDA_ENV
+    script:
+        "../scripts/bifurcation_points.py"

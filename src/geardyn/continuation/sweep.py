@@ -168,6 +168,10 @@ def branches_dataset(branches: list[Branch], parents: list[int], sweep: Mapping,
                       "minimum or maximum of the switching function does",
          "flag_values": np.arange(len(BOUNDARY_FLAGS), dtype=np.int8),
          "flag_meanings": " ".join(BOUNDARY_FLAGS), **dimless})
+    ds["bifurcation_index"] = ("bifurcation", np.array([x.index for _, x in bifs], np.int32),
+                               {"long_name": "the bifurcation lies between points index-1 and "
+                                             "index of its branch (counted from the branch's "
+                                             "first point)", **dimless})
     ds["bifurcation_branch"] = ("bifurcation", np.array([i for i, _ in bifs], np.int32),
                                 {"long_name": "branch on which the bifurcation lies", **dimless})
     ds["bifurcation_parameter"] = ("bifurcation", np.array([x.parameter for _, x in bifs], float),
