@@ -21,7 +21,7 @@ import numpy as np
 from geardyn.config import load_config
 from geardyn.continuation.arclength import Continuation
 from geardyn.continuation.gear import GearPoincareMap
-from geardyn.continuation.sweep import SETTINGS, attracting_orbit, continue_sweep
+from geardyn.continuation.sweep import SETTINGS, attracting_orbit, branch_options, continue_sweep
 from geardyn.dynamics.parameters import GearModel
 
 from harness import append_results, timed  # noqa: E402
@@ -37,11 +37,12 @@ def main() -> None:
     model = GearModel.from_config(config).with_scalars(sweep.get("set", {}))
     pmap = GearPoincareMap(model, sweep["parameter"], config["solver"])
     bounds = (sweep["start"], sweep["stop"])
-    opts = {k: SETTINGS[k] for k in ("ds", "ds_min", "ds_max", "max_points")}
+    opts = branch_options(bounds)
 
     def branch():
         start = attracting_orbit(pmap, sweep["start"], config["solver"]["transient_periods"])
-        return Continuation(pmap, 1, pmap.scale(), SETTINGS["tol"]).run(start, bounds, **opts)
+        return Continuation(pmap, 1, pmap.scale(), SETTINGS["tol"], monitors=pmap.grazing).run(
+            start, bounds, **opts)
 
     branch()  # compile
     t_branch, br = timed(branch, 1)

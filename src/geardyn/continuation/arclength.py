@@ -120,7 +120,8 @@ class Continuation:
     # -- the branch ---------------------------------------------------------------------
     def run(self, start: Orbit, bounds: tuple[float, float], ds: float = 0.02,
             ds_min: float = 1e-5, ds_max: float = 0.1, max_points: int = 400,
-            direction: float = 1.0, orient=None, collapse_period: int | None = None) -> Branch:
+            direction: float = 1.0, orient=None, collapse_period: int | None = None,
+            max_parameter_step: float = np.inf) -> Branch:
         """Continue from ``start`` (an orbit of this period) while λ stays in ``bounds``.
 
         The first step goes towards increasing λ if ``direction`` > 0, or along the
@@ -143,6 +144,7 @@ class Continuation:
             d = self._offset(u, collapse_period)
             r0 = grown = float(np.max(np.abs(d)))
         while len(lams) < max_points:
+            ds = min(ds, max_parameter_step / (self.scale * abs(t[-1]) + 1e-300))
             try:
                 u_new, jac_new, m_new, its = self.correct(u + ds * t, t)
                 t_new = self._tangent(jac_new, t)

@@ -2,7 +2,8 @@
 the period-2n branches switched onto at its period doublings, and their dataset.
 
 Settings (fixed, in the scaled arclength metric of :mod:`.arclength`): first step 0.05,
-steps 1e-5 … 0.5, at most 2000 points per branch, Newton tolerance 1e-10.  A branch is
+steps 1e-5 … 0.5 and |Δλ| ≤ 1/100 of the sweep's range, at most 2000 points per branch,
+Newton tolerance 1e-10.  A branch is
 switched onto only at a period doubling where every other multiplier lies inside the unit
 circle (the orbit is stable on one side, so a brute-force sweep can see the doubling).
 """
@@ -26,11 +27,18 @@ from .shooting import Orbit, shoot
 log = logging.getLogger(__name__)
 
 SETTINGS = {"ds": 0.05, "ds_min": 1e-5, "ds_max": 0.5, "max_points": 2000, "tol": 1e-10,
-            "switch_amplitude": 0.01}
+            "switch_amplitude": 0.01, "max_parameter_step_fraction": 0.01}
 COUPLED_NAMES = STATE_NAMES[:N_COUPLED]
 # grazing test functions (GearPoincareMap.grazing), "none" for the other kinds
 BOUNDARY_FLAGS = ("none",) + tuple(f"{b}_{side}" for b in GRAZING_BOUNDARIES
                                    for side in ("min", "max"))
+
+
+def branch_options(bounds) -> dict:
+    """Keyword arguments of :meth:`Continuation.run` for a sweep over ``bounds``."""
+    opts = {k: SETTINGS[k] for k in ("ds", "ds_min", "ds_max", "max_points")}
+    opts["max_parameter_step"] = SETTINGS["max_parameter_step_fraction"] * abs(bounds[1] - bounds[0])
+    return opts
 
 
 def attracting_orbit(pmap: GearPoincareMap, value: float, transient: int,
@@ -62,7 +70,7 @@ def continue_sweep(config: Mapping, name: str, mesh_stiffness=None, friction_tab
     scale = pmap.scale()
     start, stop = float(sweep["start"]), float(sweep["stop"])
     bounds = (min(start, stop), max(start, stop))
-    opts = {k: SETTINGS[k] for k in ("ds", "ds_min", "ds_max", "max_points")}
+    opts = branch_options(bounds)
     first = attracting_orbit(pmap, start, int(config["solver"]["transient_periods"]))
     primary = Continuation(pmap, 1, scale, SETTINGS["tol"], monitors=pmap.grazing).run(
         first, bounds, direction=np.sign(stop - start), **opts)
