@@ -31,12 +31,13 @@ def test_orbit_json(capsys):
 def test_bad_period_is_one_line_error(capsys):
     assert main(["orbit", "--config", CONFIG, "--period", "0", "--json"]) == 2
     err = capsys.readouterr().err.strip()
-    assert err == "geardyn orbit: error: --period 0: allowed: an integer >= 1"
+    assert "\n" not in err and "--period" in err and "allowed: an integer >= 1" in err
 
 
 def test_unknown_sweep_is_one_line_error(capsys):
     assert main(["continue", "--config", CONFIG, "--sweep", "nope", "--out", "x.nc"]) == 2
-    assert "--sweep 'nope': not in 'sweeps'" in capsys.readouterr().err
+    err = capsys.readouterr().err.strip()
+    assert "\n" not in err and "--sweep 'nope': not in 'sweeps'; allowed: fig09a" in err
 
 
 def test_continue_writes_cf_dataset(tmp_path):

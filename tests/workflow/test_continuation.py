@@ -1,5 +1,5 @@
-"""The continuation rule on config/test.yaml (after the reference run, whose stiffness
-dataset it reuses): one sweep's continuation dataset, against the brute-force sweep."""
+"""The continuation rules on config/test.yaml (part of the reference run, `all archive`):
+one sweep's continuation dataset against its brute-force sweep, and the table."""
 
 import numpy as np
 
@@ -8,10 +8,8 @@ from geardyn.io import read_dataset
 SWEEP = "fig09b"
 
 
-def test_continuation_dataset(workflow_repo, reference_run, snakemake_run):
-    target = f"results/ref/datasets/continuation_{SWEEP}.nc"
-    snakemake_run(workflow_repo, target, run="ref", cores=1)
-    ds = read_dataset(workflow_repo / target)
+def test_continuation_dataset(reference_run):
+    ds = read_dataset(reference_run / "datasets" / f"continuation_{SWEEP}.nc")
     sweep = read_dataset(reference_run / "datasets" / f"bifurcation_{SWEEP}.nc")
     assert ds.attrs["sweep"] == SWEEP and ds.attrs["parameter"] == "omega"
     assert int(ds["branch_period"][0]) == 1
@@ -28,3 +26,18 @@ def test_continuation_dataset(workflow_repo, reference_run, snakemake_run):
     size = float(sweep["x_sp_max"].sel(direction="up")[0] - sweep["x_sp_min"].sel(direction="up")[0])
     assert np.max(np.abs(first - ref)) <= 1e-5 * size
     assert "config_json" in ds.attrs and "continuation" in ds.attrs["solver_json"]
+
+
+def test_bifurcation_points_table(reference_run):
+    import csv
+
+    with open(reference_run / "tables" / "bifurcation_points.csv", newline="") as fh:
+        rows = list(csv.DictReader(fh))
+    from geardyn.continuation.tables import COLUMNS
+
+    assert rows and list(rows[0]) == list(COLUMNS)
+    # Fig. 9b's first flip (Ω = 1.8504, docs/continuation.md) is in the table, beside a
+    # brute-force boundary of each direction
+    flips = [r for r in rows if r["sweep"] == SWEEP and r["kind"] == "period_doubling"
+             and abs(float(r["value"]) - 1.8504) < 1e-3]
+    assert {r["direction"] for r in flips} == {"up", "down"}

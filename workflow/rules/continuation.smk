@@ -1,19 +1,18 @@
 # Continuation stage (docs/continuation.md): per sweep, the periodic orbits continued from
-# the period-1 orbit at the sweep's first value, with multipliers and bifurcation points.
-# Not part of `all`: run `snakemake continuation` (every sweep), one dataset, or
-# `snakemake results/{run}/tables/bifurcation_points.csv`.
+# the period-1 orbit at the sweep's first value, with multipliers and bifurcation points,
+# and the table of those points beside the brute-force boundaries.
+# Params, inputs and code digests come from geardyn.continuation.stage through common.smk.
 
 rule continuation_sweep:
     message:
         "Sweep {wildcards.sweep}: continuing its periodic orbits"
     input:
-        unpack(dynamics_inputs),
+        unpack(stage_inputs("continuation_sweep")),
     output:
-        f"{OUT}/datasets/continuation_{{sweep}}.nc",
+        continuation=stage_output("continuation_sweep", "continuation"),
     params:
-        model=model_params(),
-        sweep=lambda w: SWEEPS[w.sweep],
-        code=code_digest(*DYNAMICS_MODULES, "continuation"),
+        config=stage_config("continuation_sweep"),
+        code=stage_code("continuation_sweep"),
     log:
         log_path("continuation_{sweep}"),
     benchmark:
@@ -25,24 +24,21 @@ rule continuation_sweep:
     conda:
         CONDA_ENV
     script:
-        "../scripts/continuation.py"
-
-
-rule continuation:
-    input:
-        [f"{OUT}/datasets/continuation_{s}.nc" for s in SWEEPS],
+        "../scripts/continuation_sweep.py"
 
 
 rule bifurcation_points:
     message:
         "Bifurcation points of every sweep's continuation beside the brute-force boundaries"
     input:
-        continuation=[f"{OUT}/datasets/continuation_{s}.nc" for s in SWEEPS],
-        sweeps=[f"{OUT}/datasets/bifurcation_{s}.nc" for s in SWEEPS],
+        continuation=[stage_output("continuation_sweep", "continuation").format(sweep=s)
+                      for s in SWEEPS],
+        bifurcation=[stage_output("assemble_sweep", "bifurcation").format(sweep=s) for s in SWEEPS],
     output:
-        f"{OUT}/tables/bifurcation_points.csv",
+        table=stage_output("bifurcation_points", "table"),
     params:
-        code=code_digest("continuation/tables.py", "analysis"),
+        config=stage_config("bifurcation_points"),
+        code=stage_code("bifurcation_points"),
     log:
         log_path("bifurcation_points"),
     threads: 1
@@ -53,3 +49,9 @@ rule bifurcation_points:
         CONDA_ENV
     script:
         "../scripts/bifurcation_points.py"
+
+
+register_target("continuation", [stage_output("continuation_sweep", "continuation").format(sweep=s)
+                                 for s in SWEEPS])
+if SWEEPS:
+    register_target("bifurcation_points", [stage_output("bifurcation_points", "table")])

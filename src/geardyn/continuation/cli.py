@@ -5,36 +5,36 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..cli import add_config_arguments, print_json
-from ..config import load_config
 from ..errors import ConfigError
+from ..stage import (add_command, add_config_arguments, add_input_arguments, cli_config,
+                     positive, print_json, upstream_datasets)
+from .stage import CONTINUATION
+
+UPSTREAM = ("mesh_stiffness", "friction_table")
 
 
 def register(sub) -> None:
-    p = sub.add_parser("orbit", help="find the periodic orbit reached from rest by shooting; "
-                                     "print its Poincare point and Floquet multipliers")
+    p = add_command(sub, "orbit", "find the periodic orbit reached from rest by shooting; "
+                                  "print its Poincare point and Floquet multipliers")
     add_config_arguments(p)
-    p.add_argument("--period", type=int, default=1, help="period N in mesh periods (default 1)")
-    p.add_argument("--mesh-stiffness", help="mesh_stiffness.nc (default: computed in-process)")
-    p.add_argument("--friction-table", help="friction_table.nc (needed by friction.model ehl)")
+    p.add_argument("--period", type=positive, default=1,
+                   help="period N in mesh periods (default 1)")
+    add_input_arguments(p, *UPSTREAM)
     p.add_argument("--json", action="store_true", help="print JSON (the only format)")
     p.set_defaults(func=run_orbit)
 
-    p = sub.add_parser("continue", help="continue the periodic orbits of a sweep "
-                                        "(branches, multipliers, bifurcation points)")
+    p = add_command(sub, "continue", CONTINUATION.help)
     add_config_arguments(p)
     p.add_argument("--sweep", required=True, help="sweep name (config key under 'sweeps')")
-    p.add_argument("--max-period", type=int, default=2,
+    p.add_argument("--max-period", type=positive, default=2,
                    help="longest period switched onto at period doublings (default 2)")
-    p.add_argument("--mesh-stiffness", help="mesh_stiffness.nc (default: computed in-process)")
-    p.add_argument("--friction-table", help="friction_table.nc (needed by friction.model ehl)")
+    add_input_arguments(p, *UPSTREAM)
     p.add_argument("--out", required=True, help="output NetCDF file")
     p.set_defaults(func=run_continue)
 
 
-def _check_period(flag: str, value: int) -> None:
-    if value < 1:
-        raise ConfigError(f"{flag} {value}: allowed: an integer >= 1")
+def _inputs(args, config) -> dict:
+    return upstream_datasets(CONTINUATION, config, {n: getattr(args, n) for n in UPSTREAM})
 
 
 def orbit_payload(config, period: int = 1, mesh_stiffness=None, friction_table=None) -> dict:
@@ -43,7 +43,6 @@ def orbit_payload(config, period: int = 1, mesh_stiffness=None, friction_table=N
     from .gear import GearPoincareMap
     from .sweep import COUPLED_NAMES, attracting_orbit
 
-    _check_period("--period", period)
     model = GearModel.from_config(config, mesh_stiffness, friction_table)
     pmap = GearPoincareMap(model, "omega", config["solver"])
     orbit = attracting_orbit(pmap, model.omega, int(config["solver"]["transient_periods"]),
@@ -61,24 +60,18 @@ def orbit_payload(config, period: int = 1, mesh_stiffness=None, friction_table=N
 
 
 def run_orbit(args) -> int:
-    from ..dynamics.cli import _upstream
-
-    config = load_config(args.config, args.set)
-    print_json(orbit_payload(config, args.period, _upstream(args.mesh_stiffness),
-                             _upstream(args.friction_table)))
+    config = cli_config(args)
+    up = _inputs(args, config)
+    print_json(orbit_payload(config, args.period, up.get("mesh_stiffness"),
+                             up.get("friction_table")))
     return 0
 
 
 def run_continue(args) -> int:
-    from ..dynamics.cli import _upstream
-    from .sweep import continue_sweep, write_continuation
-
-    config = load_config(args.config, args.set)
+    config = cli_config(args)
     if args.sweep not in config["sweeps"]:
-        raise ConfigError(f"--sweep {args.sweep!r}: not in 'sweeps' (have: "
-                          f"{', '.join(config['sweeps']) or 'none'})")
-    _check_period("--max-period", args.max_period)
-    ds = continue_sweep(config, args.sweep, _upstream(args.mesh_stiffness),
-                        _upstream(args.friction_table), args.max_period)
-    write_continuation(ds, args.out, config, args.sweep, args.max_period)
+        raise ConfigError(f"--sweep {args.sweep!r}: not in 'sweeps'; allowed: "
+                          f"{', '.join(config['sweeps']) or 'none'}")
+    CONTINUATION.run(CONTINUATION.config(config, sweep=args.sweep), _inputs(args, config),
+                     {"continuation": args.out}, sweep=args.sweep, max_period=args.max_period)
     return 0

@@ -27,9 +27,10 @@ import numpy as np
 from ..dynamics import kernel
 from ..dynamics.kernel import (_first_crossing, _node, _params, _regions_changed, _rk4,
                                _rk4_tangent, _split_step)
-from ..dynamics.parameters import SCALAR_PARAMETERS, GearModel
+from ..dynamics.parameters import GearModel
 from ..dynamics.tables import build_tables
 from ..errors import ConfigError
+from ..sweepable import PARAMETERS
 
 N_COUPLED = 6  # X_sp, Y_s, Y_p and their velocities: the state indices 0..5
 # the switching functions δ − b̄_h, δ + b̄_h, Y_s ∓ b_sy, Y_p ∓ b_py: boundaries crossed
@@ -165,14 +166,14 @@ def poincare_monodromy(x0, tab, h, par, n_periods, locate):
 
 class GearPoincareMap:
     """``step(x, λ) → (P(x), M)`` of the gear model for the scalar study parameter
-    ``parameter`` (a key of ``SCALAR_PARAMETERS``, SI units as in the sweeps).
+    ``parameter`` (a key of ``geardyn.sweepable.PARAMETERS``, SI units as in the sweeps).
 
     The tables of the last few λ are kept (Newton and the λ-derivative revisit them)."""
 
     def __init__(self, model: GearModel, parameter: str, solver: dict, cache_size: int = 8):
-        if parameter not in SCALAR_PARAMETERS:
+        if parameter not in PARAMETERS:
             raise ConfigError(f"continuation parameter {parameter!r}: not a sweepable "
-                              f"parameter (allowed: {', '.join(SCALAR_PARAMETERS)})")
+                              f"parameter; allowed: {', '.join(PARAMETERS)}")
         self.model, self.parameter = model, parameter
         self.steps = int(solver["steps_per_period"])
         self.locate = bool(solver["locate_crossings"])
@@ -210,6 +211,5 @@ class GearPoincareMap:
 
     def scale(self) -> float:
         """A typical size of the parameter (the arclength metric's s_λ): the displacement
-        scale for the half backlash (metres), 1 for the dimensionless ones."""
-        return self.model.displacement_scale if self.parameter in ("half_backlash",
-                                                                    "ste_amplitude") else 1.0
+        scale for lengths (half backlash, STE amplitude), 1 for the dimensionless ones."""
+        return self.model.displacement_scale if PARAMETERS[self.parameter].unit == "m" else 1.0

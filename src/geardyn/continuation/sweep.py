@@ -17,8 +17,9 @@ from typing import Mapping
 import numpy as np
 import xarray as xr
 
-from ..dynamics.parameters import SCALAR_PARAMETERS, STATE_LONG_NAMES, STATE_NAMES, GearModel
+from ..dynamics.parameters import STATE_NAMES, GearModel
 from ..errors import ConvergenceError
+from ..sweepable import PARAMETERS
 from .arclength import ALL_KINDS, Branch, Continuation, switch_period_doubling
 from .floquet import PERIOD_DOUBLING
 from .gear import GRAZING_BOUNDARIES, N_COUPLED, GearPoincareMap
@@ -103,19 +104,6 @@ def continue_sweep(config: Mapping, name: str, mesh_stiffness=None, friction_tab
     return branches_dataset(branches, parents, sweep, name)
 
 
-def write_continuation(ds: xr.Dataset, path, config: Mapping, name: str,
-                       max_period: int = 2):
-    """Write a :func:`continue_sweep` dataset with its provenance (CLI and workflow)."""
-    from ..dynamics.cli import MODEL_SECTIONS, solver_settings
-    from ..io import write_dataset
-    from ..config import subtree
-
-    return write_dataset(ds, path, title=f"Continued periodic orbits, sweep {name}",
-                         config={**subtree(config, *MODEL_SECTIONS), "sweep": config["sweeps"][name]},
-                         solver={**solver_settings(config), "continuation": SETTINGS,
-                                 "max_period": max_period})
-
-
 def _ends_at(branches, parents, k, bif) -> bool:
     """Whether a branch born on branch k already ended at the doubling ``bif`` (the two
     doublings that bound a period-2n bubble give the same branch): ``bif`` is the doubling
@@ -134,7 +122,7 @@ def branches_dataset(branches: list[Branch], parents: list[int], sweep: Mapping,
                      name: str) -> xr.Dataset:
     """Branches (points concatenated along ``point``) and bifurcation points as CF data."""
     param = sweep["parameter"]
-    long_name, units = SCALAR_PARAMETERS[param]
+    long_name, units = PARAMETERS[param].long_name, PARAMETERS[param].unit
     bidx = np.concatenate([np.full(b.parameter.size, i, np.int32) for i, b in enumerate(branches)])
     mu = np.concatenate([b.multipliers for b in branches])
     bifs = [(i, x) for i, b in enumerate(branches) for x in b.bifurcations]
@@ -190,8 +178,7 @@ def branches_dataset(branches: list[Branch], parents: list[int], sweep: Mapping,
                                    **dimless})
     _multiplier_vars(ds, "bifurcation_", ("bifurcation", "multiplier"), bmu)
     ds.attrs.update({"sweep": name, "parameter": param, "parameter_long_name": long_name,
-                     "parameter_units": units, "figure": sweep["figure"],
-                     "panel": sweep["panel"],
+                     "parameter_units": units,
                      "settings_json": json.dumps(SETTINGS, sort_keys=True)})
     return ds
 

@@ -13,7 +13,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..analysis import label
-from ..analysis.paper_regimes import SI_SCALE, UNITS
+from ..sweepable import PARAMETERS
 
 COLUMNS = ("sweep", "parameter", "unit", "kind", "boundary", "branch", "period", "value",
            "stable_before", "direction", "cell_low", "cell_high", "sweep_change", "inside",
@@ -41,7 +41,7 @@ def bifurcation_points_rows(cont, sweep) -> list[dict]:
     """Rows of ``bifurcation_points.csv`` for one continuation dataset and the assembled
     bifurcation dataset of the same sweep (values in the paper's units)."""
     param = cont.attrs["parameter"]
-    unit, scale = UNITS.get(param, "SI"), SI_SCALE.get(param, 1.0)
+    unit, scale = PARAMETERS[param].ascii_unit, PARAMETERS[param].display_scale
     kinds = cont["bifurcation_kind"].attrs["flag_meanings"].split()
     bounds = cont["bifurcation_boundary"].attrs["flag_meanings"].split()
     periods = cont["branch_period"].values
