@@ -51,6 +51,11 @@ rule bifurcation_points:
         "../scripts/bifurcation_points.py"
 
 
+rule continuation:
+    input:
+        [stage_output("continuation_sweep", "continuation").format(sweep=s) for s in SWEEPS],
+
+
 register_target("continuation", [stage_output("continuation_sweep", "continuation").format(sweep=s)
                                  for s in SWEEPS])
 if SWEEPS:
