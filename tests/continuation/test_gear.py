@@ -115,3 +115,17 @@ def test_grazing_onset_of_contact_loss(config, model):
         sep[dl] = res.stats[0, kernel.S_T_SEP]
     # the kernel's own separation time: none before the grazing point, some after it
     assert sep[-1e-3] == 0.0 and sep[1e-3] > 0.0
+
+
+def test_coupled_subsystem_ignores_the_friction_direction(config, model):
+    # the reduction to the 6-dim coupled map holds only while X_s, X_p do not feed back
+    # into X_sp, Y_s, Y_p: the kernel's coupled state after two periods must not depend on
+    # where X_s, X_p start (only split points of their dead zones may differ, ~1e-12)
+    m = model.with_scalar("omega", 2.0)
+    integ = Integrator(config["solver"], simd=False)
+    y = np.tile(m.static_equilibrium(), (3, 1))
+    y[1, 6:] = (0.5, 0.3, -0.4, 0.2)     # inside the clearances, moving
+    y[2, 6:] = (30.0, -5.0, -30.0, 5.0)  # beyond them
+    out = integ.run([m] * 3, y, 2, 0).state[:, :6]
+    scale = np.max(np.abs(out[0]))
+    assert np.max(np.abs(out[1:] - out[0])) <= 1e-10 * scale
