@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..errors import ConfigError
 from ..stage import (add_command, add_config_arguments, add_input_arguments, cli_config,
                      positive, print_json, upstream_datasets)
 from .stage import CONTINUATION
@@ -68,10 +67,10 @@ def run_orbit(args) -> int:
 
 
 def run_continue(args) -> int:
+    from ..dynamics.cli import _named
+
     config = cli_config(args)
-    if args.sweep not in config["sweeps"]:
-        raise ConfigError(f"--sweep {args.sweep!r}: not in 'sweeps'; allowed: "
-                          f"{', '.join(config['sweeps']) or 'none'}")
+    _named(config, "sweeps", args.sweep, "--sweep")
     CONTINUATION.run(CONTINUATION.config(config, sweep=args.sweep), _inputs(args, config),
                      {"continuation": args.out}, sweep=args.sweep, max_period=args.max_period)
     return 0
