@@ -83,7 +83,7 @@ def test_end_to_end_products_exist(reference_run):
         assert list((reference_run / "figures").glob(f"{fig}_*.png")), fig
         assert list((reference_run / "figures").glob(f"{fig}_*.pdf")), fig
     for name in ("regimes.csv", "regimes_vs_paper.csv", "indicator_disagreements.csv",
-                 "table1_mean_backlash.csv"):
+                 "table1_mean_backlash.csv", "bifurcation_points.csv"):
         assert (reference_run / "tables" / name).stat().st_size > 0
     for name in ("mesh_stiffness.nc", "friction_table.nc", "fractal_backlash.nc"):
         assert (reference_run / "intermediate" / name).is_file()
@@ -99,7 +99,8 @@ def test_editing_one_sweep_reruns_only_that_sweep(reference_run, workflow_repo):
     jobs = _dry(workflow_repo, _edited(workflow_repo, edit))
     chunks = yaml.safe_load((workflow_repo / "config/test.yaml").read_text())["sweeps"]["fig09b"]["chunks"]
     assert jobs == {"sweep_chunk": chunks, "analyse_chunk": chunks, "assemble_sweep": 1,
-                    "regimes": 1, "fig09": 1, "all": 1}
+                    "regimes": 1, "fig09": 1, "continuation_sweep": 1, "bifurcation_points": 1,
+                    "all": 1}
 
 
 def test_editing_the_analysis_reruns_the_analyses_not_the_integrations(reference_run,
@@ -109,7 +110,8 @@ def test_editing_the_analysis_reruns_the_analyses_not_the_integrations(reference
     jobs = _dry(workflow_repo, _edited(workflow_repo, edit))
     n_chunks = sum(study.config["sweeps"][s]["chunks"] for s in study.sweeps)
     assert jobs == {"analyse_chunk": n_chunks, "assemble_sweep": len(study.sweeps),
-                    "regimes": 1, **{f: 1 for f in ("fig09", "fig11", "fig13")}, "all": 1}
+                    "regimes": 1, **{f: 1 for f in ("fig09", "fig11", "fig13")},
+                    "bifurcation_points": 1, "all": 1}
 
 
 def test_relabelling_a_panel_reruns_no_integration(reference_run, workflow_repo):
@@ -122,7 +124,8 @@ def test_relabelling_a_panel_reruns_no_integration(reference_run, workflow_repo)
     cfg = yaml.safe_load((workflow_repo / "config/test.yaml").read_text())
     figure = cfg["cases"][next(iter(cfg["cases"]))]["figure"]
     jobs = _dry(workflow_repo, _edited(workflow_repo, edit))
-    assert jobs == {"assemble_sweep": 1, "regimes": 1, "fig09": 1, figure: 1, "all": 1}
+    assert jobs == {"assemble_sweep": 1, "regimes": 1, "fig09": 1, figure: 1,
+                    "bifurcation_points": 1, "all": 1}
 
 
 def test_editing_the_lubricant_reruns_the_friction_table_and_fig06(reference_run, workflow_repo):
@@ -152,6 +155,7 @@ def test_editing_the_kernel_reruns_the_integrations(reference_run, workflow_repo
                     "trajectory": len(study.cases),
                     "assemble_sweep": len(study.sweeps), "regimes": 1,
                     **{f: 1 for f in ("fig09", "fig10", "fig11", "fig12", "fig13", "fig14")},
+                    "continuation_sweep": len(study.sweeps), "bifurcation_points": 1,
                     "all": 1}
 
 
