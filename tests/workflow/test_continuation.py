@@ -41,3 +41,22 @@ def test_bifurcation_points_table(reference_run):
     flips = [r for r in rows if r["sweep"] == SWEEP and r["kind"] == "period_doubling"
              and abs(float(r["value"]) - 1.8504) < 1e-3]
     assert {r["direction"] for r in flips} == {"up", "down"}
+
+
+def test_cli_continue_equals_the_workflow_dataset(reference_run, workflow_repo, tmp_path):
+    """`geardyn continue` (no Snakemake) writes the rule's dataset, bit for bit in every
+    variable (fig13a: the cheapest sweep of config/test.yaml)."""
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    out = tmp_path / "c.nc"
+    proc = subprocess.run([str(Path(sys.executable).parent / "geardyn"), "continue",
+                           "--config", "config/test.yaml", "--sweep", "fig13a", "--out",
+                           str(out)], cwd=workflow_repo, capture_output=True, text=True,
+                          timeout=600)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    cli, wf = read_dataset(out), read_dataset(reference_run / "datasets/continuation_fig13a.nc")
+    assert set(cli.variables) == set(wf.variables)
+    for name in cli.variables:
+        assert np.array_equal(cli[name].values, wf[name].values), name
