@@ -283,7 +283,8 @@ def stdout_closed_ok() -> None:
 
 
 # ---- every stage -------------------------------------------------------------------------
-STAGE_PACKAGES = ("stiffness", "friction", "backlash", "dynamics", "analysis", "archive")
+STAGE_PACKAGES = ("stiffness", "friction", "backlash", "dynamics", "analysis", "archive",
+                  "continuation")
 """The stage packages; each ``geardyn.<name>.stage`` lists its stages in ``STAGES``."""
 
 
