@@ -21,8 +21,6 @@ rule continuation_sweep:
     resources:
         mem_mb=1000,
         runtime=60,
-    conda:
-        CONDA_ENV
     script:
         "../scripts/continuation_sweep.py"
 
@@ -45,8 +43,6 @@ rule bifurcation_points:
     resources:
         mem_mb=1000,
         runtime=5,
-    conda:
-        CONDA_ENV
     script:
         "../scripts/bifurcation_points.py"
 
