@@ -10,11 +10,11 @@ properties:
     default: [fig09a, fig09b, fig09c, fig11b]
     description: Names of the `sweeps` the study repeats for every variant (their range, directions and `set`; only `points` is replaced).
   points: {type: integer, minimum: 4, maximum: 100000, unit: "1", default: 300, description: Values per sweep and direction (one unchunked continuation chain each).}
-  transient_periods: {type: integer, minimum: 0, unit: "1", default: 300, description: "Transient mesh periods per value (replaces solver.transient_periods in the study; continuation makes a shorter transient enough)."}
-  recorded_periods: {type: integer, minimum: 16, unit: "1", default: 100, description: Recorded mesh periods per value (replaces solver.recorded_periods in the study).}
+  transient_periods: {type: integer, minimum: 0, maximum: 100000, unit: "1", default: 300, description: "Transient mesh periods per value (replaces solver.transient_periods in the study; continuation makes a shorter transient enough)."}
+  recorded_periods: {type: integer, minimum: 16, maximum: 100000, unit: "1", default: 100, description: Recorded mesh periods per value (replaces solver.recorded_periods in the study).}
   extend_record:
     type: array
-    items: {type: integer, minimum: 1}
+    items: {type: integer, minimum: 1, maximum: 1000000}
     unit: "1"
     default: [1000]
     description: Record extension of values whose indicators disagree (replaces analysis.extend_record in the study; docs/analysis.md).
