@@ -1,8 +1,8 @@
 # Model-variant study (docs/model.md#friction-models): the friction-sensitive sweeps of the
 # paper for every friction model of model_variants.variants, and their comparison with the
 # paper. Not in `all` (six variants x four sweeps); run `snakemake model_variants`.
-from geardyn.dynamics.parameters import model_config, needs_friction_table
-from geardyn.dynamics.variant_study import variant_config
+from geardyn.dynamics.parameters import model_config
+from geardyn.dynamics.variant_study import variant_config, variant_inputs
 
 VARIANTS = config["model_variants"]["variants"]
 # The study repeats sweeps of the config; a config without them (a user's own study) has
@@ -16,20 +16,11 @@ VARIANT_CODE = code_digest("geardyn.dynamics.variant_study")
 
 if not VARIANT_SWEEPS_MISSING:
 
-    def variant_inputs(wildcards):
-        """The stiffness stage always (the friction-dependent stiffness variant reads it), the
-        friction table when the config's friction model needs it."""
-        inputs = {"mesh_stiffness": f"{OUT}/{STAGE_OUTPUTS['mesh_stiffness']}"}
-        if needs_friction_table(config):
-            inputs["friction_table"] = f"{OUT}/{STAGE_OUTPUTS['friction_table']}"
-        return inputs
-
-
     rule model_variant:
         message:
             "Model variant {wildcards.variant}: the study sweeps"
         input:
-            unpack(variant_inputs),
+            unpack(lambda wildcards: {n: f"{OUT}/{STAGE_OUTPUTS[n]}" for n in variant_inputs(config)}),
         output:
             [f"{OUT}/model_variants/{{variant}}/{s}.nc" for s in config["model_variants"]["sweeps"]],
         params:
