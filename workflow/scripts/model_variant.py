@@ -11,7 +11,7 @@ with log_to(snakemake.log[0]) as log:
     for name, path in zip(config["model_variants"]["sweeps"], snakemake.output):
         ds = study_sweep(config, name, mesh_stiffness=stiffness, friction_table=friction)
         log.info("variant %s, sweep %s: %d values x %d directions, indicators agree on "
-                 "%.1f %%", variant, name, ds.sizes["value"], ds.sizes["direction"],
+                 "%.1f %%", variant, name, ds.sizes[ds.attrs["parameter"]], ds.sizes["direction"],
                  100 * float(ds["indicators_agree"].mean()))
         write_dataset(ds, path, title=f"Model variant {variant}: labelled sweep {name}",
                       config={**config, "model_variant": variant},

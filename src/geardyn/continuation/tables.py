@@ -23,7 +23,7 @@ _FRACTIONS = {"drive_contact": "separation_fraction", "back_contact": "back_cont
 
 def _changes(sweep, direction: str, kind: str, boundary: str):
     """(low, high, description) of every brute-force boundary of the matching kind."""
-    values = sweep["parameter_value"].values
+    values = sweep[sweep.attrs["parameter"]].values   # the swept parameter's dimension
     if kind != "grazing":
         codes = sweep["regime"].sel(direction=direction).values
         labels = [label(c) for c in codes]

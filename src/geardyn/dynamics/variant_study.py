@@ -24,7 +24,7 @@ from ..errors import ConfigError
 from ..analysis.record_extension import analyse_chunk, with_indicators
 from .parameters import GearModel
 from .stage import LABELS
-from .sweep import DIRECTIONS, _sweep_dataset, run_chains, sweep_values
+from .sweep import DIRECTIONS, _sweep_dataset, by_parameter, run_chains, sweep_values
 
 # (figure, regime, statement kind, bound) of the paper's statements the table compares
 QUANTITIES = {
@@ -78,7 +78,9 @@ def study_sweep(config: Mapping, name: str, mesh_stiffness=None,
                         stack(0), stack(1), stack(2).astype(np.int8), stack(3), stack(4))
     ds.attrs.update({k: sweep[k] for k in LABELS})  # the paper statements it is matched to
     cfg = {**config, "sweeps": {name: sweep}}
-    return with_indicators(ds, analyse_chunk(ds, cfg, mesh_stiffness, friction_table))
+    # the layout of a bifurcation dataset (the paper tables read it so)
+    return by_parameter(with_indicators(ds, analyse_chunk(ds, cfg, mesh_stiffness,
+                                                          friction_table)))
 
 
 def comparison(variant: str, datasets: Sequence[xr.Dataset]) -> list[dict]:
