@@ -47,7 +47,7 @@ def test_continue_writes_cf_dataset(tmp_path):
     assert rc == 0
     ds = read_dataset(out)
     assert int(ds["branch_period"][0]) == 1 and int(ds["branch_parent"][0]) == -1
-    lam = ds["parameter_value"].values
+    lam = ds["omega"].values
     assert lam[0] == 0.5 and np.all((lam >= 0.5) & (lam <= 0.8))
     # the small hysteresis loop near Ω = 0.51: two folds, the middle part unstable
     kinds = ds["bifurcation_kind"].attrs["flag_meanings"].split()

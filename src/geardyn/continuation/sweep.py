@@ -144,8 +144,9 @@ def branches_dataset(branches: list[Branch], parents: list[int], sweep: Mapping,
                            {"long_name": "branch whose period doubling seeded this one (-1: "
                                          "started at the sweep's first value)", **dimless})
     ds["point_branch"] = ("point", bidx, {"long_name": "branch of the point", **dimless})
-    ds["parameter_value"] = ("point", np.concatenate([b.parameter for b in branches]),
-                             {"long_name": long_name, "units": units})
+    # named after the parameter, as the swept coordinate of the bifurcation datasets
+    ds[param] = ("point", np.concatenate([b.parameter for b in branches]),
+                 {"long_name": long_name, "units": units})
     ds["poincare"] = (("point", "state"), np.concatenate([b.points for b in branches]),
                       {"long_name": "Poincare section point (phase 0) of the periodic orbit",
                        **dimless})

@@ -23,7 +23,7 @@ _FRACTIONS = {"drive_contact": "separation_fraction", "back_contact": "back_cont
 
 def _changes(sweep, direction: str, kind: str, boundary: str):
     """(low, high, description) of every brute-force boundary of the matching kind."""
-    values = sweep["parameter_value"].values
+    values = sweep[sweep.attrs["parameter"]].values
     if kind != "grazing":
         codes = sweep["regime"].sel(direction=direction).values
         labels = [label(c) for c in codes]
@@ -39,7 +39,8 @@ def _changes(sweep, direction: str, kind: str, boundary: str):
 
 def bifurcation_points_rows(cont, sweep) -> list[dict]:
     """Rows of ``bifurcation_points.csv`` for one continuation dataset and the assembled
-    bifurcation dataset of the same sweep (values in the paper's units)."""
+    bifurcation dataset of the same sweep (published layout: the swept parameter is the
+    coordinate named after it; values in the paper's units)."""
     param = cont.attrs["parameter"]
     unit, scale = PARAMETERS[param].ascii_unit, PARAMETERS[param].display_scale
     kinds = cont["bifurcation_kind"].attrs["flag_meanings"].split()
