@@ -39,7 +39,8 @@ def _changes(sweep, direction: str, kind: str, boundary: str):
 
 def bifurcation_points_rows(cont, sweep) -> list[dict]:
     """Rows of ``bifurcation_points.csv`` for one continuation dataset and the assembled
-    bifurcation dataset of the same sweep (values in the paper's units)."""
+    bifurcation dataset of the same sweep (published layout: the swept parameter is the
+    coordinate named after it; values in the paper's units)."""
     param = cont.attrs["parameter"]
     unit, scale = PARAMETERS[param].ascii_unit, PARAMETERS[param].display_scale
     kinds = cont["bifurcation_kind"].attrs["flag_meanings"].split()
