@@ -10,6 +10,14 @@ run itself (commit, command, creation, versions).  CSV tables are compared byte 
 byte.  Prints one line per file that differs and a summary that separates the data
 (variables, coordinates and their attributes, CSV bytes) from global attributes; exit
 status 0 only if every file's data match.
+
+With ``--decoded`` the comparison is of the *values* across dataset layouts: both files
+are read with :func:`geardyn.io.read_dataset` (string labels as dimension coordinates,
+older integer-flag labels decoded), a sweep in the chunk layout (integer ``value`` index)
+is brought into the published one (:func:`geardyn.dynamics.sweep.by_parameter`) when the
+other file has it, and every variable and coordinate present in both is compared to the
+bit (variables only one side has are listed; attributes are not compared).  Use it to
+compare results made before and after a change of layout.
 """
 
 from __future__ import annotations
@@ -81,7 +89,33 @@ def compare_netcdf(pa: Path, pb: Path) -> list[str]:
 GLOBAL = "global attributes differ: "
 
 
-def compare_trees(a: Path, b: Path) -> tuple[int, list[tuple[str, list[str]]]]:
+def compare_decoded(pa: Path, pb: Path) -> list[str]:
+    """Differences of values between two datasets in possibly different layouts."""
+    from geardyn.dynamics.sweep import by_parameter
+    from geardyn.io import read_dataset
+
+    def published(x: xr.Dataset, other: xr.Dataset) -> xr.Dataset:
+        param = x.attrs.get("parameter")
+        if param and "value" in x.dims and param in other.dims and "parameter_value" in x:
+            return by_parameter(x)
+        return x
+
+    a, b = read_dataset(pa), read_dataset(pb)
+    a = published(a, b)
+    b = published(b, a)
+    out = []
+    for n in sorted(set(a.variables) | set(b.variables)):
+        if n not in a.variables or n not in b.variables:
+            out.append(f"{n}: only in {'A' if n in a.variables else 'B'} (not compared)")
+            continue
+        va, vb = a[n].transpose(*sorted(a[n].dims)), b[n].transpose(*sorted(b[n].dims))
+        if va.dims != vb.dims or not _same_bits(va.values, vb.values):
+            out.append(f"{n}: values differ ({va.dims} vs {vb.dims})")
+    return out
+
+
+def compare_trees(a: Path, b: Path, decoded: bool = False
+                  ) -> tuple[int, list[tuple[str, list[str]]]]:
     """(files compared, [(relative path, differences)] for every file that differs)."""
     rel = lambda root: {p.relative_to(root).as_posix() for p in root.rglob("*")  # noqa: E731
                         if p.suffix in (".nc", ".csv") and p.is_file()
@@ -100,7 +134,7 @@ def compare_trees(a: Path, b: Path) -> tuple[int, list[tuple[str, list[str]]]]:
                         if x != y][:3]
                 bad.append((name, diff or [f"{len(la)} vs {len(lb)} lines"]))
             continue
-        d = compare_netcdf(pa, pb)
+        d = compare_decoded(pa, pb) if decoded else compare_netcdf(pa, pb)
         if d:
             bad.append((name, d))
     return len(files), bad
@@ -110,15 +144,20 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("a", type=Path, help="result tree A, e.g. results/test")
     ap.add_argument("b", type=Path, help="result tree B")
+    ap.add_argument("--decoded", action="store_true",
+                    help="compare values across dataset layouts (see the module docstring)")
     args = ap.parse_args(argv)
     for p in (args.a, args.b):
         if not p.is_dir():
             print(f"compare_datasets: error: {p}: no such directory", file=sys.stderr)
             return 2
-    n, bad = compare_trees(args.a, args.b)
+    n, bad = compare_trees(args.a, args.b, args.decoded)
     data_bad, attrs_only = 0, {}
     for name, diffs in bad:
-        data = [d for d in diffs if not d.startswith(GLOBAL)]
+        data = [d for d in diffs if not d.startswith(GLOBAL) and not d.endswith("(not compared)")]
+        for d in diffs:
+            if d.endswith("(not compared)"):
+                print(f"ONE SIDE ONLY {name}: {d}")
         if data:
             data_bad += 1
             print(f"DATA DIFFERS  {name}")

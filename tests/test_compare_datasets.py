@@ -38,3 +38,35 @@ def test_one_ulp_and_one_csv_byte_are_found(tmp_path):
     assert res.returncode == 1
     assert "DATA DIFFERS  datasets/d.nc" in res.stdout and "x: values differ" in res.stdout
     assert "DATA DIFFERS  t.csv" in res.stdout
+
+
+def _sweep_tree(root: Path, published: bool, last: float = 3.0) -> Path:
+    """One sweep dataset in the chunk layout (integer ``value`` index) or the published
+    one (the swept parameter as the dimension), with the same values."""
+    from geardyn.dynamics.sweep import by_parameter
+
+    (root / "datasets").mkdir(parents=True)
+    ds = xr.Dataset(
+        {"x": (("direction", "value"), np.array([[1.0, 2.0], [1.5, last]]),
+               {"units": "1", "long_name": "x"}),
+         "parameter_value": ("value", np.array([0.5, 1.0]), {"units": "1", "long_name": "Ω"})},
+        coords={"value": ("value", np.arange(2), {"units": "1", "long_name": "index"}),
+                "direction": ("direction", ["up", "down"], {"long_name": "direction"})},
+        attrs={"parameter": "omega"})
+    write_dataset(by_parameter(ds) if published else ds, root / "datasets" / "s.nc",
+                  title="t", config={"k": 1})
+    return root
+
+
+def test_decoded_compares_values_across_layouts(tmp_path):
+    # same values in two layouts: raw comparison differs, --decoded finds the same data
+    a, b = _sweep_tree(tmp_path / "a", False), _sweep_tree(tmp_path / "b", True)
+    assert _compare(a, b).returncode == 1
+    res = subprocess.run([sys.executable, str(SCRIPT), "--decoded", str(a), str(b)],
+                         capture_output=True, text=True, timeout=120)
+    assert res.returncode == 0, res.stdout + res.stderr
+    assert "SAME DATA: 1 of 1 files" in res.stdout
+    c = _sweep_tree(tmp_path / "c", True, last=float(np.nextafter(3.0, 4.0)))
+    res = subprocess.run([sys.executable, str(SCRIPT), "--decoded", str(a), str(c)],
+                         capture_output=True, text=True, timeout=120)
+    assert res.returncode == 1 and "x: values differ" in res.stdout
