@@ -99,3 +99,20 @@ def test_help_describes_every_command():
         # the line after the usage block is the command's description
         body = res.stdout.split("\n\n")
         assert len(body) > 2 and body[1].strip() and not body[1].startswith("options"), command
+
+
+def test_json_output_is_strict_json():
+    # at Ω = 2.0 of the test study the 0-1 statistic is not computed (NaN inside geardyn,
+    # measured): it must print as null, since the bare NaN token is not JSON (RFC 8259)
+    # and strict parsers reject it
+    import json
+
+    res = geardyn("point", "--config", TEST_CONFIG, "--set", "dynamics.omega=2.0", "--json")
+    assert res.returncode == 0, res.stderr
+
+    def refuse(token):
+        raise ValueError(f"non-JSON token {token}")
+
+    summary = json.loads(res.stdout, parse_constant=refuse)
+    assert summary["k01"] is None
+    assert isinstance(summary["lle"], float)

@@ -22,6 +22,7 @@ import argparse
 import ast
 import hashlib
 import json
+import math
 import sys
 from dataclasses import dataclass
 from pathlib import Path
@@ -254,8 +255,23 @@ def cli_inputs(args, *names: str) -> dict:
     return {n: getattr(args, n) for n in names if getattr(args, n, None)}
 
 
+def _json_safe(value):
+    """Builtins for JSON: numpy scalars as Python numbers, NaN/±inf ("not computed",
+    e.g. the 0-1 test on a periodic orbit) as null, so the output is strict JSON."""
+    if isinstance(value, Mapping):
+        return {str(k): _json_safe(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_json_safe(v) for v in value]
+    if hasattr(value, "tolist") and not isinstance(value, (str, bytes)):
+        return _json_safe(value.tolist())
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    return value
+
+
 def print_json(payload: Mapping) -> None:
-    print(json.dumps(payload, indent=2, sort_keys=True, default=float))
+    """Print ``payload`` as strict JSON (RFC 8259: no NaN or Infinity tokens)."""
+    print(json.dumps(_json_safe(payload), indent=2, sort_keys=True, allow_nan=False))
 
 
 def non_negative(text: str) -> int:
