@@ -155,6 +155,50 @@ def test_bifurcation_axes_plot_every_finite_point():
     plt.close(fig)
 
 
+def continuation_dataset():
+    """The logistic map's period-1 branch x* = 1 - 1/r over the sweep's range, stable while
+    |f'(x*)| = |2 - r| < 1, with its period doubling at r = 3 (multiplier -1), in the layout
+    of geardyn.continuation's datasets (the parameter variable named as the sweep's)."""
+    r = np.linspace(2.8, 4.0, 25)
+    poincare = np.zeros((r.size, 6))
+    poincare[:, 0] = 1 - 1 / r
+    kinds = "fold period_doubling neimark_sacker grazing"
+    return xr.Dataset(
+        {"point_branch": ("point", np.zeros(r.size, np.int32)),
+         "r": ("point", r),
+         "poincare": (("point", "state"), poincare),
+         "stable": ("point", (np.abs(2 - r) < 1).astype(np.int8)),
+         "bifurcation_kind": ("bifurcation", np.array([1], np.int8),
+                              {"flag_values": np.arange(4, dtype=np.int8), "flag_meanings": kinds}),
+         "bifurcation_parameter": ("bifurcation", [3.0]),
+         "bifurcation_poincare": (("bifurcation", "state"), [[2 / 3, 0, 0, 0, 0, 0]])},
+        coords={"branch": [0], "state": STATES[:6]}, attrs={"parameter": "r"})
+
+
+def test_continued_branches_are_drawn_by_stability_with_bifurcation_markers():
+    """Stable part solid, unstable part dashed, meeting at the period doubling (r = 3,
+    x* = 2/3, the closed form above), whose marker is drawn; the sweep's y range is kept."""
+    import matplotlib.pyplot as plt
+
+    ds = bifurcation_dataset(n_values=30, n_rec=20)
+    fig, ax = plt.subplots()
+    plot_bifurcation_axes(ax, ds)
+    ylim = ax.get_ylim()
+    fig2, ax2 = plt.subplots()
+    handles = plot_bifurcation_axes(ax2, ds, continuation_dataset())
+    assert ax2.get_ylim() == ylim
+    labels = {h.get_label() for h in handles}
+    assert {"continued orbit, stable", "continued orbit, unstable", "period doubling"} <= labels
+    lines = {ln.get_label(): ln for ln in ax2.get_lines()}
+    stable, unstable = lines["continued orbit, stable"], lines["continued orbit, unstable"]
+    assert stable.get_linestyle() == "-" and unstable.get_linestyle() == "--"
+    assert stable.get_xdata().max() <= unstable.get_xdata().min() + 0.06   # one grid step
+    pd = lines["period doubling"]
+    assert pd.get_xdata()[0] == 3.0 and abs(pd.get_ydata()[0] - 2 / 3) < 1e-12
+    plt.close(fig)
+    plt.close(fig2)
+
+
 # ---- figures: deterministic bytes, not blank ---------------------------------------------
 @pytest.mark.parametrize("regime", ["value", "direction", None])
 def test_plot_bifurcation_deterministic_and_not_blank(tmp_path, regime):

@@ -13,7 +13,10 @@ for _fig in ("fig09", "fig11", "fig13"):
         message:
             f"{_fig.capitalize()}: bifurcation diagrams"
         input:
-            [f"{OUT}/datasets/bifurcation_{n}.nc" for n in _names],
+            sweeps=[f"{OUT}/datasets/bifurcation_{n}.nc" for n in _names],
+            # the continued orbits and bifurcation points drawn on top (docs/continuation.md)
+            continuations=[stage_output("continuation_sweep", "continuation").format(sweep=n)
+                           for n in _names],
         output:
             **figure_files(_fig),
         params:

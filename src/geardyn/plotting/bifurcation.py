@@ -6,7 +6,11 @@ Input: the assembled sweep datasets ``datasets/bifurcation_{sweep}.nc`` with dim
 values), ``period``, ``state``; variable ``poincare(direction, <parameter>, period,
 state)`` (NaN where the integration diverged); optional ``regime`` (int codes with CF
 ``flag_values`` / ``flag_meanings``, along the parameter or (direction, parameter)); attrs
-``parameter_long_name``, ``parameter_units``.  Figures never recompute physics.
+``parameter_long_name``, ``parameter_units``.  Optionally the continuation dataset of
+the same sweep (``datasets/continuation_{sweep}.nc``, docs/continuation.md) is drawn on
+top: each continued branch's section point X̄_sp against the parameter, solid where the
+orbit is stable, dashed where it is unstable, and a marker at each located bifurcation.
+Figures never recompute physics.
 """
 
 from __future__ import annotations
@@ -36,6 +40,17 @@ DOWN_COLOR = "#0072B2"
 # merge the 200 samples per value of a chaotic band into a solid blot.
 UP_MARKERSIZE = 0.9
 DOWN_MARKERSIZE = 1.3
+# Continued orbits: vermilion (Okabe-Ito), distinct from both sweeps and every band.
+BRANCH_COLOR = "#D55E00"
+BIFURCATION_MARKERSIZE = 3.5
+LEGEND_MARKERSCALE = 3
+# Bifurcation markers by kind (the continuation dataset's flag meanings).
+BIFURCATION_STYLE = {
+    "fold": ("v", "fold"),
+    "period_doubling": ("s", "period doubling"),
+    "neimark_sacker": ("D", "Neimark–Sacker"),
+    "grazing": ("x", "grazing"),
+}
 
 # Regime groups drawn as bands: (label, colour).  Period-n for n >= 4 share one colour.
 REGIME_STYLE = {
@@ -155,8 +170,51 @@ def _draw_regimes(ax, ds: xr.Dataset, x: np.ndarray, order: np.ndarray) -> set[s
     return used
 
 
-def plot_bifurcation_axes(ax, ds: xr.Dataset) -> list:
-    """Draw one bifurcation panel on ``ax``; returns the legend handles."""
+def _runs(flags: np.ndarray) -> list[tuple[int, int]]:
+    """Index ranges [i, j] (inclusive) of equal consecutive flags; neighbouring runs share
+    their boundary point so the drawn branch has no gap where stability changes."""
+    cuts = np.flatnonzero(flags[1:] != flags[:-1]) + 1
+    starts = np.concatenate([[0], cuts])
+    ends = np.concatenate([cuts, [flags.size - 1]])
+    return list(zip(starts.tolist(), ends.tolist()))
+
+
+def plot_continuation_axes(ax, cont: xr.Dataset, factor: float) -> list:
+    """Draw the continued branches and bifurcation points of ``cont`` on ``ax`` (parameter
+    values times ``factor``, as the sweep's axis); returns the legend handles."""
+    handles = {}
+    x_all = cont[cont.attrs["parameter"]].values.astype(float) * factor
+    y_all = cont["poincare"].sel(state="x_sp").values
+    stable_all = cont["stable"].values.astype(bool)
+    for branch in cont["branch"].values:
+        sel = np.flatnonzero(cont["point_branch"].values == branch)
+        x, y, stable = x_all[sel], y_all[sel], stable_all[sel]
+        for i, j in _runs(stable):
+            ls, label = ("-", "continued orbit, stable") if stable[i] else \
+                ("--", "continued orbit, unstable")
+            line, = ax.plot(x[i:j + 1], y[i:j + 1], ls=ls, lw=0.8, color=BRANCH_COLOR,
+                            zorder=4, label=label)
+            handles.setdefault(label, line)
+    kinds = cont["bifurcation_kind"].attrs["flag_meanings"].split()
+    values = list(cont["bifurcation_kind"].attrs["flag_values"])
+    for code, kind in zip(values, kinds):
+        at = cont["bifurcation_kind"].values == code
+        if not at.any() or kind not in BIFURCATION_STYLE:
+            continue
+        marker, label = BIFURCATION_STYLE[kind]
+        style = dict(ls="none", marker=marker, mfc="none", mec="k", mew=0.7, label=label)
+        ax.plot(cont["bifurcation_parameter"].values[at] * factor,
+                cont["bifurcation_poincare"].sel(state="x_sp").values[at],
+                ms=BIFURCATION_MARKERSIZE, zorder=5, **style)
+        # the figure legend enlarges markers LEGEND_MARKERSCALE times (for the sweep dots)
+        handles.setdefault(label, Line2D([], [], ms=BIFURCATION_MARKERSIZE / LEGEND_MARKERSCALE,
+                                         **style))
+    return list(handles.values())
+
+
+def plot_bifurcation_axes(ax, ds: xr.Dataset, continuation: xr.Dataset | None = None) -> list:
+    """Draw one bifurcation panel on ``ax`` (with the continued branches of
+    ``continuation`` on top, if given); returns the legend handles."""
     x_label, factor = parameter_axis(ds)
     dim = sweep_dim(ds)
     x_all = ds[dim].values.astype(float) * factor
@@ -182,10 +240,15 @@ def plot_bifurcation_axes(ax, ds: xr.Dataset) -> list:
         line, = ax.plot(xx[ok], y[ok], ls="none", marker="o", ms=ms, mew=0, color=color,
                         zorder=z, rasterized=True, label=label)
         point_handles[d] = line
+    branch_handles = []
+    if continuation is not None:
+        ylim = ax.get_ylim()   # the sweep's attractors set the scale, not unstable orbits
+        branch_handles = plot_continuation_axes(ax, continuation, factor)
+        ax.set_ylim(ylim)
     ax.set_xlim(x[0] - 0.5 * _spacing(x), x[-1] + 0.5 * _spacing(x))
     ax.set_xlabel(x_label)
     ax.set_ylabel(Y_LABEL)
-    return [point_handles[d] for d in dirs] + band_handles
+    return [point_handles[d] for d in dirs] + branch_handles + band_handles
 
 
 def _spacing(x: np.ndarray) -> float:
@@ -193,8 +256,10 @@ def _spacing(x: np.ndarray) -> float:
 
 
 def plot_bifurcation(datasets: list[xr.Dataset], panels: list[str], figures_cfg: Mapping | None,
-                     paths: Iterable[str | Path]) -> None:
-    """One bifurcation panel per dataset, stacked vertically, labelled ``panels``.
+                     paths: Iterable[str | Path],
+                     continuations: Sequence[xr.Dataset | None] | None = None) -> None:
+    """One bifurcation panel per dataset, stacked vertically, labelled ``panels``; each
+    with its sweep's continuation dataset on top where ``continuations`` gives one.
 
     Up-sweep points black, down-sweep points blue beneath them, regime bands (if a
     ``regime`` variable exists) behind; one legend for the figure, below the panels,
@@ -209,8 +274,12 @@ def plot_bifurcation(datasets: list[xr.Dataset], panels: list[str], figures_cfg:
         fig, axes = plt.subplots(len(datasets), 1, figsize=(width, 0.3 * width * len(datasets) + 0.5),
                                  squeeze=False, layout="constrained")
         handles: dict[str, object] = {}
-        for ax, ds, letter in zip(axes[:, 0], datasets, panels):
-            for h in plot_bifurcation_axes(ax, ds):
+        conts = list(continuations) if continuations is not None else [None] * len(datasets)
+        if len(conts) != len(datasets):
+            raise ValueError(f"plot_bifurcation: {len(datasets)} datasets but {len(conts)} "
+                             f"continuation datasets")
+        for ax, ds, cont, letter in zip(axes[:, 0], datasets, conts, panels):
+            for h in plot_bifurcation_axes(ax, ds, cont):
                 handles.setdefault(h.get_label(), h)
             panel_label(ax, letter)
             title = str(ds.attrs.get("panel_title", fixed_parameters_label(ds)))
@@ -220,10 +289,13 @@ def plot_bifurcation(datasets: list[xr.Dataset], panels: list[str], figures_cfg:
             if ax.get_xlabel() == axes[-1, 0].get_xlabel():
                 ax.set_xlabel("")
         # sweeps first, then the bands in REGIME_STYLE order, the strip note last
-        order = [f"{d} sweep" for d in ("up", "down")] + [v[0] for v in REGIME_STYLE.values()]
+        order = ([f"{d} sweep" for d in ("up", "down")]
+                 + ["continued orbit, stable", "continued orbit, unstable"]
+                 + [v[1] for v in BIFURCATION_STYLE.values()]
+                 + [v[0] for v in REGIME_STYLE.values()])
         ranked = sorted(handles.values(), key=lambda h: order.index(h.get_label())
                         if h.get_label() in order else len(order))
         fig.legend(handles=ranked, loc="outside lower center",
-                   ncol=min(len(handles), 6), markerscale=3, handlelength=1.2,
+                   ncol=min(len(handles), 6), markerscale=LEGEND_MARKERSCALE, handlelength=1.2,
                    columnspacing=1.2)
         save_figure(fig, paths, dpi=figures_cfg.get("dpi", 300))
