@@ -169,10 +169,18 @@ def main(argv=None) -> int:
                 attrs_only.setdefault(key, []).append(name)
     for key, names in sorted(attrs_only.items()):
         print(f"global attributes {key}: differ in {len(names)} file(s), e.g. {names[0]}")
-    print(f"{'SAME DATA' if not data_bad else 'DATA DIFFER'}: {n - data_bad} of {n} files "
-          f"(.nc and .csv) have identical bits in every variable, coordinate and their "
-          f"attributes; {n - len(bad)} are identical in every global attribute too "
-          f"(run provenance: {', '.join(sorted(RUN_ATTRS & {'git_commit', 'command', 'package_versions_json', 'geardyn_version'}))} excluded)")
+    only = sum(1 for _, d in bad if d and d[0].startswith("only in"))
+    verdict = "SAME DATA" if not data_bad else "DATA DIFFER"
+    if args.decoded:
+        print(f"{verdict}: {n - data_bad} of {n} files (.nc and .csv) have identical values in "
+              f"every variable and coordinate both hold (attributes not compared); "
+              f"{only} file(s) exist in one tree only")
+    else:
+        print(f"{verdict}: {n - data_bad} of {n} files (.nc and .csv) have identical bits in "
+              f"every variable, coordinate and their attributes; {n - len(bad)} are identical "
+              f"in every global attribute too (run provenance: "
+              f"{', '.join(sorted(RUN_ATTRS & {'git_commit', 'command', 'package_versions_json', 'geardyn_version'}))} "
+              f"excluded); {only} file(s) exist in one tree only")
     return 0 if not data_bad else 1
 
 
