@@ -149,7 +149,12 @@ def test_schema_rejects_bad_input(override, key):
 
 
 def test_table_rejects_unsorted_grid():
-    cfg = load_config(None, SMALL + ["friction.table.entrainment_speed=[4.0, 1.0]"])
+    # the config check refuses a decreasing axis before any stage runs, naming the key
+    with pytest.raises(ConfigError, match="entrainment_speed.*strictly increasing"):
+        load_config(None, SMALL + ["friction.table.entrainment_speed=[4.0, 1.0]"])
+    # and the stage itself refuses it for callers that bypass the config check
+    cfg = load_config(None, SMALL)
+    cfg["friction"]["table"]["entrainment_speed"] = [4.0, 1.0]
     with pytest.raises(ConfigError, match="entrainment_speed"):
         build_friction_table(cfg, workers=1)
 
