@@ -25,7 +25,11 @@ if not VARIANT_SWEEPS_MISSING:
             [f"{OUT}/model_variants/{{variant}}/{s}.nc" for s in config["model_variants"]["sweeps"]],
         params:
             model=model_config(config),
-            study=section("sweeps", "analysis", "model_variants"),
+            # only the study's sweeps (their labels match them to the paper's statements):
+            # editing another sweep does not rerun the variants
+            study={**section("analysis", "model_variants"),
+                   "sweeps": {s: section("sweeps")["sweeps"][s]
+                              for s in config["model_variants"]["sweeps"]}},
             code=VARIANT_CODE,
         log:
             f"{OUT}/logs/model_variants/{{variant}}.log",
