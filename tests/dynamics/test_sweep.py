@@ -4,7 +4,9 @@ import pytest
 
 from geardyn.analysis.periodicity import count_distinct
 from geardyn.config import load_config
-from geardyn.dynamics.sweep import assemble, chain_indices, chunk_range, sweep_chunk
+from geardyn.dynamics.parameters import GearModel
+from geardyn.dynamics.sweep import (assemble, chain_indices, chunk_plans, chunk_range, run_chains,
+                                 sweep_chunk)
 
 
 def test_chunks_tile_the_index_range():
@@ -18,6 +20,31 @@ def test_chain_warm_up_indices():
     assert chain_indices(10, 20, 40, "up", 3) == (list(range(7, 20)), 3)
     assert chain_indices(10, 20, 40, "down", 3) == (list(range(22, 9, -1)), 3)
     assert chain_indices(0, 5, 40, "up", 3) == (list(range(0, 5)), 0)
+
+
+def test_chunk_plans_are_the_chain_indices_of_the_chunk():
+    sweep = {"points": 40, "chunks": 4, "overlap": 3, "directions": ["down", "up"]}
+    i0, i1, directions, plans = chunk_plans(sweep, 1)
+    assert (i0, i1, directions) == (10, 20, ["up", "down"])  # DIRECTIONS order, not config's
+    assert plans == [chain_indices(10, 20, 40, d, 3) for d in ("up", "down")]
+
+
+def test_chains_on_different_base_models_keep_their_bits_in_one_batch():
+    """A chain's values do not depend on its batch mates (the SIMD lanes are independent),
+    so chains of different fixed parameters can share a batch."""
+    cfg = _cfg(1, 0)
+    cfg["solver"] = {**cfg["solver"], "transient_periods": 20, "recorded_periods": 3}
+    bases = [GearModel.from_config(cfg).with_scalar("friction_coefficient", mu)
+             for mu in (0.0, 0.05, 0.09)]
+    chains = [[1.8, 1.9], [2.0, 2.1], [2.2, 2.3]]
+    together = run_chains(bases, "omega", chains, cfg["solver"])
+    for base, chain, res in zip(bases, chains, together):
+        alone = run_chains(base, "omega", [chain], cfg["solver"])[0]
+        for (p, s, st, ly, y), (p1, s1, st1, ly1, y1) in zip(res, alone):
+            assert np.array_equal(p, p1) and np.array_equal(s, s1) and st == st1
+            assert ly == ly1 or (np.isnan(ly) and np.isnan(ly1))
+    with pytest.raises(ValueError, match="2 base models for 3 chains"):
+        run_chains(bases[:2], "omega", [[1.8]] * 3, cfg["solver"])
 
 
 def _cfg(chunks, overlap):

@@ -58,16 +58,38 @@ def chain_indices(i0: int, i1: int, points: int, direction: str, overlap: int) -
     return list(range(stop, i0 - 1, -1)), stop - (i1 - 1)
 
 
-def run_chains(base: GearModel, parameter: str, chains: Sequence[Sequence[float]],
-               solver: Mapping, record_trajectory: bool = False, simd: bool | None = None):
+def chunk_plans(sweep: Mapping, chunk: int, chunks: int | None = None):
+    """The continuation chains of one chunk of a sweep.
+
+    Returns ``(i0, i1, directions, plans)``: the owned index range, the directions walked
+    and per direction the :func:`chain_indices` plan ``(indices, warm_up)``.  The one
+    definition of a chunk's chains, shared by sweeps and by anything that must reproduce
+    a sweep's values to the bit.
+    """
+    chunks = sweep["chunks"] if chunks is None else chunks
+    i0, i1 = chunk_range(sweep["points"], chunks, chunk)
+    directions = [d for d in DIRECTIONS if d in sweep["directions"]]
+    plans = [chain_indices(i0, i1, sweep["points"], d, sweep["overlap"]) for d in directions]
+    return i0, i1, directions, plans
+
+
+def run_chains(base: GearModel | Sequence[GearModel], parameter: str,
+               chains: Sequence[Sequence[float]], solver: Mapping,
+               record_trajectory: bool = False, simd: bool | None = None):
     """Advance several continuation chains in lockstep.
 
     ``chains[c]`` is the sequence of parameter values (SI units) chain c visits.  Chains
     shorter than the longest are left-padded with their first value (extra transient).
+    ``base``: the model the values are set on, one for all chains or one per chain (so
+    chains of different fixed parameters share the SIMD lanes; the bits of a chain do not
+    depend on its batch mates).
     Returns per chain a list of (poincare, stats, status, lle, final_state) per visited
     value (final_state: the state after the recorded periods, which seeds the next value).
     ``simd``: kernel path (:class:`Integrator`; default automatic, same bits).
     """
+    bases = [base] * len(chains) if isinstance(base, GearModel) else list(base)
+    if len(bases) != len(chains):
+        raise ValueError(f"{len(bases)} base models for {len(chains)} chains")
     integ = Integrator(dict(solver), simd=simd)
     n_t, n_r = int(solver["transient_periods"]), int(solver["recorded_periods"])
     length = max(len(c) for c in chains)
@@ -80,7 +102,7 @@ def run_chains(base: GearModel, parameter: str, chains: Sequence[Sequence[float]
              length, parameter, len(chains), n_t, n_r)
     started = time.monotonic()
     for step in range(length):
-        models = [base.with_scalar(parameter, padded[c][step]) for c in range(len(chains))]
+        models = [bases[c].with_scalar(parameter, padded[c][step]) for c in range(len(chains))]
         if state is None:
             state = np.array([m.static_equilibrium() for m in models])
         res = integ.run(models, state, n_t, n_r, record_trajectory,
@@ -140,13 +162,10 @@ def sweep_chunk(config: Mapping, name: str, chunk: int, chunks: int | None = Non
                 mesh_stiffness=None, friction_table=None) -> xr.Dataset:
     """Integrate chunk ``chunk`` of sweep ``name``; returns the chunk dataset."""
     sweep = config["sweeps"][name]
-    chunks = sweep["chunks"] if chunks is None else chunks
     values = sweep_values(sweep)
-    i0, i1 = chunk_range(len(values), chunks, chunk)
+    i0, i1, directions, plans = chunk_plans(sweep, chunk, chunks)
     base = GearModel.from_config(config, mesh_stiffness, friction_table).with_scalars(
         sweep.get("set", {}))
-    directions = [d for d in DIRECTIONS if d in sweep["directions"]]
-    plans = [chain_indices(i0, i1, len(values), d, sweep["overlap"]) for d in directions]
     chains = [[values[i] for i in idx] for idx, _ in plans]
     results = run_chains(base, sweep["parameter"], chains, config["solver"])
     n_rec = config["solver"]["recorded_periods"]
