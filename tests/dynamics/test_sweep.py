@@ -26,7 +26,8 @@ def test_chunk_plans_are_the_chain_indices_of_the_chunk():
     sweep = {"points": 40, "chunks": 4, "overlap": 3, "directions": ["down", "up"]}
     i0, i1, directions, plans = chunk_plans(sweep, 1)
     assert (i0, i1, directions) == (10, 20, ["up", "down"])  # DIRECTIONS order, not config's
-    assert plans == [chain_indices(10, 20, 40, d, 3) for d in ("up", "down")]
+    assert [(p.direction, p.indices, p.warm_up) for p in plans] == [
+        (d, *chain_indices(10, 20, 40, d, 3)) for d in ("up", "down")]
 
 
 def test_chains_on_different_base_models_keep_their_bits_in_one_batch():

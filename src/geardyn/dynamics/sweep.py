@@ -22,7 +22,7 @@ from __future__ import annotations
 import json
 import logging
 import time
-from typing import Mapping, Sequence
+from typing import Mapping, NamedTuple, Sequence
 
 import numpy as np
 import xarray as xr
@@ -58,18 +58,27 @@ def chain_indices(i0: int, i1: int, points: int, direction: str, overlap: int) -
     return list(range(stop, i0 - 1, -1)), stop - (i1 - 1)
 
 
+class ChainPlan(NamedTuple):
+    """One continuation chain of a chunk: the walk ``direction``, the value ``indices`` it
+    visits in order and how many leading ones are ``warm_up`` (integrated, not kept)."""
+    direction: str
+    indices: list
+    warm_up: int
+
+
 def chunk_plans(sweep: Mapping, chunk: int, chunks: int | None = None):
     """The continuation chains of one chunk of a sweep.
 
     Returns ``(i0, i1, directions, plans)``: the owned index range, the directions walked
-    and per direction the :func:`chain_indices` plan ``(indices, warm_up)``.  The one
-    definition of a chunk's chains, shared by sweeps and by anything that must reproduce
-    a sweep's values to the bit.
+    and the chains (:class:`ChainPlan`; each kept value is owned by exactly one chain per
+    direction).  The one definition of a chunk's chains, shared by sweeps and by anything
+    that must reproduce a sweep's values to the bit.
     """
     chunks = sweep["chunks"] if chunks is None else chunks
     i0, i1 = chunk_range(sweep["points"], chunks, chunk)
     directions = [d for d in DIRECTIONS if d in sweep["directions"]]
-    plans = [chain_indices(i0, i1, sweep["points"], d, sweep["overlap"]) for d in directions]
+    plans = [ChainPlan(d, *chain_indices(i0, i1, sweep["points"], d, sweep["overlap"]))
+             for d in directions]
     return i0, i1, directions, plans
 
 
@@ -166,7 +175,7 @@ def sweep_chunk(config: Mapping, name: str, chunk: int, chunks: int | None = Non
     i0, i1, directions, plans = chunk_plans(sweep, chunk, chunks)
     base = GearModel.from_config(config, mesh_stiffness, friction_table).with_scalars(
         sweep.get("set", {}))
-    chains = [[values[i] for i in idx] for idx, _ in plans]
+    chains = [[values[i] for i in plan.indices] for plan in plans]
     results = run_chains(base, sweep["parameter"], chains, config["solver"])
     n_rec = config["solver"]["recorded_periods"]
     n_own = i1 - i0
@@ -175,8 +184,9 @@ def sweep_chunk(config: Mapping, name: str, chunk: int, chunks: int | None = Non
     status = np.zeros((len(directions), n_own), dtype=np.int8)
     lle = np.full((len(directions), n_own), np.nan)
     final = np.full((len(directions), n_own, 10), np.nan)
-    for d, ((idx, warm), res) in enumerate(zip(plans, results)):
-        for (p, s, st, ly, y), i in zip(res[warm:], idx[warm:]):
+    for plan, res in zip(plans, results):
+        d, warm = directions.index(plan.direction), plan.warm_up
+        for (p, s, st, ly, y), i in zip(res[warm:], plan.indices[warm:]):
             poincare[d, i - i0], stats[d, i - i0], status[d, i - i0] = p, s, st
             lle[d, i - i0], final[d, i - i0] = ly, y
     return _sweep_dataset(base, sweep, name, values[i0:i1], np.arange(i0, i1), directions,
