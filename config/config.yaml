@@ -45,3 +45,24 @@ cases:
 # The model-variant study (docs/model.md, friction models): 300 values per sweep and
 # direction, 300 transient + 100 recorded periods, one record extension to 1000 periods.
 model_variants: {points: 300}
+
+# Two-parameter regime maps (target maps, not in all; docs/maps.md): 200 inner values per
+# row and direction, 100 rows. Each row is the inner sweep at one outer value; the record
+# extension is shortened to one step of 1000 periods.
+maps:
+  speed_friction: &map_speed
+    inner: {parameter: omega, start: 0.5, stop: 3.5, points: 200, chunks: 2, overlap: 10}
+    outer: {parameter: friction_coefficient, start: 0.0, stop: 0.1, points: 100, blocks: 10}
+    extend_record: [1000]
+  speed_friction_wide:
+    <<: *map_speed
+    outer: {parameter: friction_coefficient, start: 0.0, stop: 1.0, points: 100, blocks: 10}
+  speed_backlash:
+    <<: *map_speed
+    outer: {parameter: half_backlash, start: 0.0, stop: 4.0e-5, points: 100, blocks: 10}
+  friction_damping:
+    inner: {parameter: friction_coefficient, start: 0.0, stop: 1.0, points: 200, chunks: 2,
+            overlap: 10}
+    outer: {parameter: mesh_damping_ratio, start: 0.02, stop: 0.12, points: 100, blocks: 10}
+    set: {omega: 2.4}
+    extend_record: [1000]

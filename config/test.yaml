@@ -57,3 +57,10 @@ friction:
 
 # The model-variant study (docs/model.md, friction models), tiny.
 model_variants: {points: 8, transient_periods: 60, recorded_periods: 24, extend_record: [120]}
+
+# Two-parameter regime maps (docs/maps.md), tiny: 12 speeds x 4 friction coefficients.
+maps:
+  speed_friction:
+    inner: {parameter: omega, start: 0.5, stop: 3.5, points: 12, chunks: 2, overlap: 2}
+    outer: {parameter: friction_coefficient, start: 0.0, stop: 0.09, points: 4, blocks: 2}
+    extend_record: [120]

@@ -56,7 +56,8 @@ def test_every_declared_input_is_another_stage_output():
     stages = st.all_stages()
     outputs = {k for s in stages for k in s.outputs}
     # list inputs (all chunks of a sweep, every sweep) are named after the output they list
-    plural = {"chunks": "chunk", "indicators": "indicators", "bifurcation": "bifurcation"}
+    plural = {"chunks": "chunk", "indicators": "indicators", "bifurcation": "bifurcation",
+              "tiles": "tile"}
     ehl = load_config(None, ["friction.model=ehl", "dynamics.load_sharing=ltca"])
     sections = {leaf["key"].split(".")[0] for leaf in schema_leaves()}
     for s in stages:

@@ -242,6 +242,47 @@ def _scalar_schema(name: str) -> dict:
     return scalars["properties"][name]
 
 
+def _end_problems(key: str, sweep: Mapping) -> list[str]:
+    """Both ends of a sweep (or map axis) inside its parameter's own range (Ω > 0,
+    μ0 <= 2, b_h >= 0, ...)."""
+    validator = _DefaultingValidator(_scalar_schema(sweep["parameter"]))
+    return [f"key '{key}.{end}': value {sweep[end]!r} is not allowed; expected "
+            f"{_describe_allowed(err)} (the range of '{sweep['parameter']}')"
+            for end in ("start", "stop") for err in validator.iter_errors(sweep[end])]
+
+
+def _map_problems(config: Mapping) -> list[str]:
+    """Cross-key rules of ``maps`` (docs/maps.md): ordered axes inside their parameters'
+    ranges, two different parameters neither of which is also set, at most one job per
+    value, a record extension longer than the record."""
+    problems: list[str] = []
+    recorded = config.get("solver", {}).get("recorded_periods", 0)
+    for name, spec in config.get("maps", {}).items():
+        key = f"maps.{name}"
+        for axis, size in (("inner", "chunks"), ("outer", "blocks")):
+            a = spec[axis]
+            if not (a["start"] < a["stop"] or (axis == "outer" and a["points"] == 1)):
+                problems.append(f"key '{key}.{axis}.start': value {a['start']!r} must be < "
+                                f"'{key}.{axis}.stop' = {a['stop']!r}")
+            problems += _end_problems(f"{key}.{axis}", a)
+            if a[size] > a["points"]:
+                problems.append(f"key '{key}.{axis}.{size}': value {a[size]!r} must be <= "
+                                f"'{key}.{axis}.points' = {a['points']!r}")
+            if a["parameter"] in spec.get("set", {}):
+                problems.append(f"key '{key}.set.{a['parameter']}': the {axis} parameter "
+                                "cannot also be set to a fixed value")
+        if spec["inner"]["parameter"] == spec["outer"]["parameter"]:
+            problems.append(f"key '{key}.outer.parameter': value "
+                            f"{spec['outer']['parameter']!r} is also the inner parameter; "
+                            "allowed: another sweepable scalar")
+        ext = list(spec["extend_record"])
+        if ext and (ext[0] <= recorded or any(b <= a for a, b in zip(ext, ext[1:]))):
+            problems.append(f"key '{key}.extend_record': value {ext!r} must be strictly "
+                            f"increasing and longer than 'solver.recorded_periods' = "
+                            f"{recorded!r}; allowed: e.g. [1000], or [] (never extend)")
+    return problems
+
+
 def _sweep_problems(config: Mapping) -> list[str]:
     problems: list[str] = []
     for name, sweep in config.get("sweeps", {}).items():
@@ -249,13 +290,7 @@ def _sweep_problems(config: Mapping) -> list[str]:
         if not sweep["start"] < sweep["stop"]:
             problems.append(f"key '{key}.start': value {sweep['start']!r} must be < "
                             f"'{key}.stop' = {sweep['stop']!r}")
-        # both ends inside the swept parameter's own range (Ω > 0, μ0 <= 2, b_h >= 0, ...)
-        validator = _DefaultingValidator(_scalar_schema(sweep["parameter"]))
-        for end in ("start", "stop"):
-            for err in validator.iter_errors(sweep[end]):
-                problems.append(f"key '{key}.{end}': value {sweep[end]!r} is not allowed; "
-                                f"expected {_describe_allowed(err)} (the range of "
-                                f"'{sweep['parameter']}')")
+        problems += _end_problems(key, sweep)
         if sweep["chunks"] > sweep["points"]:
             problems.append(f"key '{key}.chunks': value {sweep['chunks']!r} must be <= "
                             f"'{key}.points' = {sweep['points']!r}")
@@ -300,7 +335,7 @@ def _stage_problems(config: Mapping, pair) -> list[str]:
 
 def check_semantics(config: Mapping) -> None:
     """Rules across keys that the schema cannot state (e.g. start < stop)."""
-    problems = _sweep_problems(config)
+    problems = _sweep_problems(config) + _map_problems(config)
     pair = None
     try:
         from .geometry import GearPair
@@ -321,6 +356,12 @@ def check_semantics(config: Mapping) -> None:
                 problems.append(f"key 'sweeps.{name}': the Coulomb coefficient has no effect with "
                                 "friction.model 'ehl'; allowed: sweeps of other parameters, or "
                                 "friction.model 'coulomb'")
+        for name, spec in config.get("maps", {}).items():
+            if "friction_coefficient" in (spec["inner"]["parameter"], spec["outer"]["parameter"],
+                                          *spec.get("set", {})):
+                problems.append(f"key 'maps.{name}': the Coulomb coefficient has no effect with "
+                                "friction.model 'ehl'; allowed: maps of other parameters, or "
+                                "friction.model 'coulomb'")
     ms = config.get("dynamics", {}).get("mesh_stiffness", {})
     if ms.get("friction_dependent"):
         if ms.get("source") == "rectangular":
@@ -333,6 +374,10 @@ def check_semantics(config: Mapping) -> None:
                 used.append(item.get("set", {}).get("friction_coefficient", 0.0))
                 if item.get("parameter") == "friction_coefficient":
                     used.append(item["stop"])
+        for spec in config.get("maps", {}).values():
+            used.append(spec.get("set", {}).get("friction_coefficient", 0.0))
+            used += [a["stop"] for a in (spec["inner"], spec["outer"])
+                     if a["parameter"] == "friction_coefficient"]
         if max(used) > top + 1e-12:
             problems.append(f"key 'stiffness.friction_coefficients': largest value {top:g} does not "
                             f"cover μ0 = {max(used):g} used by the study with "

@@ -142,6 +142,8 @@ def archive_datasets():
             names += [path.format(sweep=s) for s in SWEEPS]
         elif "{case}" in path:
             names += [path.format(case=c) for c in CASES]
+        elif "{map}" in path:
+            continue   # maps are not in `all` and not archived (docs/maps.md)
         else:
             names.append(path)
     paths = [f"{OUT}/{n}" for n in names]

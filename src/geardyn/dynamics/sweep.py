@@ -177,7 +177,14 @@ def sweep_chunk(config: Mapping, name: str, chunk: int, chunks: int | None = Non
         sweep.get("set", {}))
     chains = [[values[i] for i in plan.indices] for plan in plans]
     results = run_chains(base, sweep["parameter"], chains, config["solver"])
-    n_rec = config["solver"]["recorded_periods"]
+    arrays = fill_chunk(plans, results, directions, i0, i1, config["solver"]["recorded_periods"])
+    return _sweep_dataset(base, sweep, name, values[i0:i1], np.arange(i0, i1), directions,
+                          *arrays)
+
+
+def fill_chunk(plans, results, directions, i0: int, i1: int, n_rec: int):
+    """The owned values of a chunk's chains (``run_chains`` results of ``chunk_plans``) as
+    (direction, value) arrays: poincare, stats, status, lle, final_state."""
     n_own = i1 - i0
     poincare = np.full((len(directions), n_own, n_rec, 10), np.nan)
     stats = np.full((len(directions), n_own, kernel.N_STATS), np.nan)
@@ -189,8 +196,7 @@ def sweep_chunk(config: Mapping, name: str, chunk: int, chunks: int | None = Non
         for (p, s, st, ly, y), i in zip(res[warm:], plan.indices[warm:]):
             poincare[d, i - i0], stats[d, i - i0], status[d, i - i0] = p, s, st
             lle[d, i - i0], final[d, i - i0] = ly, y
-    return _sweep_dataset(base, sweep, name, values[i0:i1], np.arange(i0, i1), directions,
-                          poincare, stats, status, lle, final)
+    return poincare, stats, status, lle, final
 
 
 def _sweep_dataset(base, sweep, name, values, index, directions, poincare, stats, status, lle,

@@ -1,0 +1,149 @@
+"""One map tile (outer block × inner chunk), integrated and labelled, and the assembled
+map (docs/maps.md).
+
+A tile runs, for every row of its block, the chains of its inner chunk
+(:func:`geardyn.dynamics.sweep.chunk_plans` of the row's sweep) in one
+:func:`~geardyn.dynamics.sweep.run_chains` batch (the bits of a chain do not depend on
+its batch mates), fills each row as :func:`~geardyn.dynamics.sweep.sweep_chunk` does and
+labels it with :func:`geardyn.analysis.record_extension.analyse_chunk` (record extension
+``maps.<name>.extend_record``).  Only the per-value summaries are kept (no Poincaré points).
+"""
+
+from __future__ import annotations
+
+import json
+from typing import Mapping, Sequence
+
+import numpy as np
+import xarray as xr
+
+from ..analysis.record_extension import analyse_chunk
+from ..dynamics.parameters import GearModel
+from ..dynamics.sweep import _sweep_dataset, chunk_plans, fill_chunk, run_chains, sweep_values
+from ..sweepable import PARAMETERS
+from .grid import block_range, outer_values, row_sweep
+
+# per-value variables of a map: from the row's indicators and from its sweep summaries
+INDICATOR_VARIABLES = ("regime", "period_n", "lle", "k01", "indicators_agree", "record_periods")
+SWEEP_VARIABLES = ("dynamic_factor", "separation_fraction", "status")
+DIMS = ("direction", "row", "value")
+
+HYSTERESIS_RTOL = 1.0e-2
+"""Relative difference of the dynamic factor above which equal regimes of the two
+directions count as different attractors: the same attractor reached from both sides
+agrees to the integration error (< 1e-6), distinct ones (jumps) differ by percents."""
+HYSTERESIS_MEANINGS = "same_response same_regime_other_response other_regime"
+
+
+def row_config(config: Mapping, name: str, outer_value: float) -> dict:
+    """The config of the map row at ``outer_value`` as a one-parameter sweep named
+    ``name``: the model sections, the row's sweep and the map's record extension."""
+    spec = config["maps"][name]
+    return {**config, "sweeps": {name: row_sweep(spec, outer_value)},
+            "analysis": {**config.get("analysis", {}), "extend_record": spec["extend_record"]}}
+
+
+def map_tile(config: Mapping, name: str, block: int, chunk: int, mesh_stiffness=None,
+             friction_table=None) -> xr.Dataset:
+    """Integrate and label tile (``block``, ``chunk``) of map ``name``."""
+    spec = config["maps"][name]
+    j0, j1 = block_range(spec, block)
+    outer = outer_values(spec)[j0:j1]
+    rows = [row_config(config, name, o) for o in outer]
+    sweep = rows[0]["sweeps"][name]
+    values = sweep_values(sweep)
+    i0, i1, directions, plans = chunk_plans(sweep, chunk)
+    model = GearModel.from_config(config, mesh_stiffness, friction_table)
+    bases = [model.with_scalars(r["sweeps"][name]["set"]) for r in rows]
+    chains = [[values[i] for i in p.indices] for p in plans]
+    results = run_chains([b for b in bases for _ in plans], sweep["parameter"],
+                         chains * len(rows), config["solver"])
+    n = len(plans)
+    out = {k: [] for k in INDICATOR_VARIABLES + SWEEP_VARIABLES}
+    attrs = {}
+    for r, (cfg, base) in enumerate(zip(rows, bases)):
+        arrays = fill_chunk(plans, results[r * n:(r + 1) * n], directions, i0, i1,
+                            config["solver"]["recorded_periods"])
+        ds = _sweep_dataset(base, cfg["sweeps"][name], name, values[i0:i1],
+                            np.arange(i0, i1), directions, *arrays)
+        ind = analyse_chunk(ds, cfg, mesh_stiffness, friction_table)
+        for k in out:
+            src = ind if k in INDICATOR_VARIABLES else ds
+            out[k].append(src[k].transpose("direction", "value").values)
+            attrs[k] = dict(src[k].attrs)
+    inner, outer_p = PARAMETERS[sweep["parameter"]], PARAMETERS[spec["outer"]["parameter"]]
+    tile = xr.Dataset(
+        {k: (DIMS, np.stack(v, axis=1), attrs[k]) for k, v in out.items()},
+        coords={
+            "direction": ("direction", list(directions),
+                          {"long_name": "continuation direction of the rows' sweeps"}),
+            "row": ("row", np.arange(j0, j1, dtype=np.int32),
+                    {"long_name": "index of the outer parameter value", "units": "1"}),
+            "value": ("value", np.arange(i0, i1, dtype=np.int32),
+                      {"long_name": "index of the inner (swept) parameter value", "units": "1"}),
+            "outer_value": ("row", outer, {"long_name": outer_p.long_name, "units": outer_p.unit}),
+            "inner_value": ("value", values[i0:i1],
+                            {"long_name": inner.long_name, "units": inner.unit}),
+        })
+    tile["lle"].attrs["long_name"] = ("largest Lyapunov exponent per mesh period of the "
+                                      "coupled subsystem over record_periods")
+    tile.attrs.update({"map": name, "block": block, "chunk": chunk, **_map_attrs(spec)})
+    return tile
+
+
+def _map_attrs(spec: Mapping) -> dict:
+    inner, outer = spec["inner"]["parameter"], spec["outer"]["parameter"]
+    return {"inner_parameter": inner, "outer_parameter": outer,
+            "inner_units": PARAMETERS[inner].unit, "outer_units": PARAMETERS[outer].unit,
+            "fixed_scalars_json": json.dumps(spec.get("set", {}), sort_keys=True)}
+
+
+def assemble_map(tiles: Sequence[xr.Dataset]) -> xr.Dataset:
+    """Join the tiles of one map (checking that they tile the grid once) into the map
+    dataset: both parameters, named as in the config (SI), are dimension coordinates."""
+    first = tiles[0]
+    n_rows = sum(t.sizes["row"] for t in tiles if int(t["value"][0]) == 0)
+    n_values = sum(t.sizes["value"] for t in tiles if int(t["row"][0]) == 0)
+    n_dir = first.sizes["direction"]
+    seen = np.zeros((n_rows, n_values), dtype=int)
+    data = {k: np.zeros((n_dir, n_rows, n_values), dtype=first[k].dtype) for k in first.data_vars}
+    outer, inner = np.full(n_rows, np.nan), np.full(n_values, np.nan)
+    for t in tiles:
+        rows, vals = t["row"].values, t["value"].values
+        if rows.max() >= n_rows or vals.max() >= n_values:
+            raise ValueError(f"map {first.attrs['map']}: tile ({t.attrs['block']}, "
+                             f"{t.attrs['chunk']}) lies outside the grid of the first row/column")
+        seen[np.ix_(rows, vals)] += 1
+        for k in data:
+            data[k][:, rows[:, None], vals[None, :]] = t[k].transpose(*DIMS).values
+        outer[rows], inner[vals] = t["outer_value"].values, t["inner_value"].values
+    if not np.all(seen == 1):
+        raise ValueError(f"map {first.attrs['map']}: tiles do not cover every (row, value) "
+                         "exactly once")
+    a = first.attrs
+    op, ip = a["outer_parameter"], a["inner_parameter"]
+    ds = xr.Dataset(
+        {k: (("direction", op, ip), v, dict(first[k].attrs)) for k, v in data.items()},
+        coords={"direction": first["direction"],
+                op: (op, outer, dict(first["outer_value"].attrs)),
+                ip: (ip, inner, dict(first["inner_value"].attrs))})
+    ds.attrs.update({k: v for k, v in a.items() if k not in ("block", "chunk")})
+    if set(ds["direction"].values) == {"up", "down"}:
+        ds["hysteresis"] = hysteresis(ds)
+    return ds
+
+
+def hysteresis(ds: xr.Dataset) -> xr.DataArray:
+    """Where the up and down runs disagree: 0 same response, 1 same regime but a dynamic
+    factor differing by more than :data:`HYSTERESIS_RTOL` (another attractor of the same
+    kind, e.g. across a jump), 2 different regimes."""
+    up, down = ds.sel(direction="up"), ds.sel(direction="down")
+    other_regime = up["regime"] != down["regime"]
+    scale = np.maximum(np.abs(up["dynamic_factor"]), np.abs(down["dynamic_factor"]))
+    other_response = np.abs(up["dynamic_factor"] - down["dynamic_factor"]) > HYSTERESIS_RTOL * scale
+    code = np.where(other_regime, 2, np.where(other_response, 1, 0)).astype(np.int8)
+    return xr.DataArray(code, dims=up["regime"].dims, attrs={
+        "long_name": "disagreement of the up and down runs (coexisting attractors)",
+        "units": "1", "flag_values": np.array([0, 1, 2], dtype=np.int8),
+        "flag_meanings": HYSTERESIS_MEANINGS,
+        "comment": f"1: equal regimes, dynamic factors differ by > {HYSTERESIS_RTOL:g} relative"})
