@@ -57,6 +57,7 @@ def variant_config(config: Mapping, name: str) -> dict:
     out = copy.deepcopy(dict(config))
     out["sweeps"] = {s: out["sweeps"][s] for s in config["model_variants"]["sweeps"]}
     out["cases"] = {}
+    out["maps"] = {}   # the variant study has no maps (their μ0 need not be in its tables)
     study = config["model_variants"]
     out["solver"] = {**out["solver"], "transient_periods": study["transient_periods"],
                      "recorded_periods": study["recorded_periods"]}
