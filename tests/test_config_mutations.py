@@ -103,7 +103,7 @@ ALWAYS_BAD = {"string": lambda v: str(v), "nan": lambda v: math.nan, "inf": lamb
 # Values some keys take: both interfaces must agree (reject naming the key, or accept).
 MAYBE_BAD = {"negative": lambda v: -abs(v) if v else -1, "zero": lambda v: type(v)(0)}
 
-S, C = "sweeps.mut", "cases.mut"
+S, C, M = "sweeps.mut", "cases.mut", "maps.speed_friction"
 # Cross-key rules: (id, {dotted key: value}, key the message must name).
 CROSS_KEY = [
     ("start_after_stop", {f"{S}.start": 3.5, f"{S}.stop": 0.5}, f"{S}.start"),
@@ -151,6 +151,16 @@ CROSS_KEY = [
      "dynamics.mesh_stiffness.friction_dependent"),
     ("hunting_backlash", {"backlash.model": "fractal", "backlash.fractal.variant": "hunting"},
      "backlash.fractal.variant"),
+    ("map_inner_start_after_stop", {f"{M}.inner.start": 3.5, f"{M}.inner.stop": 0.5},
+     f"{M}.inner.start"),
+    ("map_outer_stop_above_range", {f"{M}.outer.stop": 3.0}, f"{M}.outer.stop"),
+    ("map_outer_is_inner", {f"{M}.outer.parameter": "omega", f"{M}.outer.start": 1.0,
+                            f"{M}.outer.stop": 2.0}, f"{M}.outer.parameter"),
+    ("map_chunks_above_points", {f"{M}.inner.chunks": 20}, f"{M}.inner.chunks"),
+    ("map_blocks_above_points", {f"{M}.outer.blocks": 5}, f"{M}.outer.blocks"),
+    ("map_axis_also_set", {f"{M}.set": {"omega": 1.0}}, f"{M}.set.omega"),
+    ("map_extension_shorter_than_record", {f"{M}.extend_record": [10]}, f"{M}.extend_record"),
+    ("map_friction_with_ehl", {"friction.model": "ehl", "sweeps": {}}, M),
     ("undercut_pinion", {"gear.teeth_pinion": 8}, "gear.teeth_pinion"),
     ("contact_ratio_below_one", {"gear.addendum_coefficient": 0.3}, "gear.addendum_coefficient"),
 ]

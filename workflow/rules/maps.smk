@@ -80,6 +80,7 @@ for _map in MAPS:
         output:
             **map_figure_files(_map),
         params:
+            name=_map,
             # the paper's sweeps in the map's plane, drawn as lines (and for the caption)
             sweeps=sweeps_in_plane(config, _map),
             figures=config["figures"],

@@ -36,17 +36,17 @@ def run_map(args) -> int:
                                ("--chunk", args.chunk, spec["inner"]["chunks"])):
         if value is not None and value >= top:
             raise ConfigError(f"{option} {value}: allowed: 0 to {top - 1} (map {args.map!r})")
-    jobs = [(b, k) for b, k in tiles(spec) if args.block in (None, b) and args.chunk in (None, k)]
-    up = upstream_datasets(MAP_TILE, config, {n: getattr(args, n) for n in UPSTREAM})
     one = args.block is not None and args.chunk is not None
+    if not one and (args.block, args.chunk) != (None, None):
+        raise ConfigError("--block or --chunk alone: give both (one tile) or neither (the map)")
+    jobs = [(args.block, args.chunk)] if one else tiles(spec)
+    up = upstream_datasets(MAP_TILE, config, {n: getattr(args, n) for n in UPSTREAM})
     cfg = MAP_TILE.config(config, map=args.map)
     done = [MAP_TILE.run(cfg, up, {"tile": args.out} if one else {}, map=args.map, block=b,
                          chunk=k)["tile"] for b, k in jobs]
     if one:
         print(f"map {args.map} tile ({args.block}, {args.chunk}) -> {args.out}")
         return 0
-    if len(jobs) != len(tiles(spec)):
-        raise ConfigError("--block or --chunk alone: give both (one tile) or neither (the map)")
     ds = ASSEMBLE_MAP.run(cfg, {"tiles": done}, {"map": args.out}, map=args.map)["map"]
     print(f"map {args.map}: {dict(ds.sizes)}, indicators agree on "
           f"{100 * float(ds['indicators_agree'].mean()):.1f} % -> {args.out}")

@@ -62,11 +62,15 @@ groups:
   analyse_chunk: chunk_analyses
   trajectory: trajectories
   assemble_sweep: assemblies
+  map_tile: map_tiles
 group-components:
   sweep_chunks: 8
   chunk_analyses: 4
   trajectories: 12
   assemblies: 9
+  # target maps only (docs/slurm.md, "Maps"): a paper-config tile (10 rows x 100 values x
+  # 2 directions, integrated and labelled) takes ~25-45 s, so 10 tiles make a job of minutes
+  map_tiles: 10
 
 # Per rule: cpus_per_task equals the rule's `threads`; runtime (min) is per job and adds up
 # inside a group (8 chunks -> -t 8 x runtime); mem_mb (MB) is the per-job peak (a group
@@ -74,6 +78,7 @@ group-components:
 # slower or busier nodes (docs/slurm.md, "Sizing").
 set-threads:
   sweep_chunk: 1
+  map_tile: 1
   analyse_chunk: 1
   trajectory: 1
   friction_table: 2
@@ -81,6 +86,8 @@ set-resources:
   sweep_chunk: {runtime: 5, mem_mb: 1000, cpus_per_task: 1}
   analyse_chunk: {runtime: 30, mem_mb: 2000, cpus_per_task: 1}
   assemble_sweep: {runtime: 2, mem_mb: 1000, cpus_per_task: 1}
+  map_tile: {runtime: 10, mem_mb: 1500, cpus_per_task: 1}
+  assemble_map: {runtime: 5, mem_mb: 2000, cpus_per_task: 1}
   trajectory: {runtime: 2, mem_mb: 1000, cpus_per_task: 1}
   mesh_stiffness: {runtime: 10, mem_mb: 1000, cpus_per_task: 1}
   friction_table: {runtime: 15, mem_mb: 2000, cpus_per_task: 2}
