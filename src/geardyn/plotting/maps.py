@@ -82,6 +82,7 @@ def plot_map(ds: xr.Dataset, sweeps: Sequence[Mapping], figures: Mapping | None,
         fig, axes = plt.subplots(2, 2, figsize=(width, 0.78 * width), sharex=True, sharey=True,
                                  constrained_layout=True)
         axes = axes.ravel()
+        used = set()   # regime groups drawn, for the one legend of (a), (b)
         for ax, (kind, d), letter in zip(axes, panels, "abcd"):
             if kind == "regime":
                 img, groups = _regime_image(ds["regime"].sel(direction=d))
@@ -89,17 +90,13 @@ def plot_map(ds: xr.Dataset, sweeps: Sequence[Mapping], figures: Mapping | None,
                 ax.pcolormesh(xe, ye, img, cmap=cmap, norm=BoundaryNorm(
                     np.arange(len(groups) + 1) - 0.5, len(groups)), rasterized=True)
                 ax.set_title(f"regime, {d} runs", loc="right")
-                used = sorted(set(np.unique(img).tolist()))
-                ax.legend(handles=[Patch(facecolor=REGIME_STYLE[groups[i]][1], edgecolor="0.5",
-                                         lw=0.3, label=REGIME_STYLE[groups[i]][0]) for i in used],
-                          fontsize="x-small", loc="upper left", bbox_to_anchor=(1.0, 1.0),
-                          frameon=False)
+                used |= set(np.unique(img).tolist())
             elif kind == "lle":
                 lle = ds["lle"].sel(direction=d).values
                 mesh = ax.pcolormesh(xe, ye, np.clip(lle, -LLE_LIMIT, LLE_LIMIT), cmap="RdBu_r",
                                      norm=TwoSlopeNorm(0.0, -LLE_LIMIT, LLE_LIMIT), rasterized=True)
                 fig.colorbar(mesh, ax=ax, label=r"$\lambda_1$ per mesh period (–)", shrink=0.9)
-                ax.set_title(f"largest Lyapunov exponent, {d} runs", loc="right")
+                ax.set_title(rf"$\lambda_1$, {d} runs", loc="right")
             else:
                 h = ds["hysteresis"].values
                 ax.pcolormesh(xe, ye, h, cmap=ListedColormap([c for c, _ in HYSTERESIS_STYLE]),
@@ -113,6 +110,11 @@ def plot_map(ds: xr.Dataset, sweeps: Sequence[Mapping], figures: Mapping | None,
             ax.set_xlim(*xlim)
             ax.set_ylim(*ylim)
             panel_label(ax, letter)
+        groups = list(REGIME_STYLE)
+        axes[len(dirs) - 1].legend(
+            handles=[Patch(facecolor=REGIME_STYLE[groups[i]][1], edgecolor="0.5", lw=0.3,
+                           label=REGIME_STYLE[groups[i]][0]) for i in sorted(used)],
+            fontsize="x-small", loc="upper left", bbox_to_anchor=(1.0, 1.0), frameon=False)
         for ax in axes[len(panels):]:
             ax.set_visible(False)
         for ax in axes[2:]:
