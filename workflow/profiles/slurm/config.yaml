@@ -69,7 +69,7 @@ group-components:
   trajectories: 12
   assemblies: 9
   # target maps only (docs/slurm.md, "Maps"): a paper-config tile (10 rows x 100 values x
-  # 2 directions, integrated and labelled) takes ~25-45 s, so 10 tiles make a job of minutes
+  # 2 directions, integrated and labelled) takes 16-26 s CPU, so 10 tiles make a job of minutes
   map_tiles: 10
 
 # Per rule: cpus_per_task equals the rule's `threads`; runtime (min) is per job and adds up
