@@ -1,6 +1,6 @@
 # Two-parameter regime maps (docs/maps.md): per map, tiles of (outer block, inner chunk)
 # integrated and labelled, the assembled dataset datasets/map_{map}.nc and its figure.
-# Not in `all` (the paper maps cost ~10x the paper study): run `snakemake maps`.
+# Not in `all` (the paper maps integrate 160 000 values, benchmarks/RESULTS.md): run `snakemake maps`.
 # Params, inputs and code digests come from geardyn.maps.stage through common.smk.
 from geardyn.maps.grid import sweeps_in_plane, tiles
 
@@ -9,18 +9,6 @@ MAPS = config["maps"]
 REPORT_MAP = next(iter(MAPS), None)
 REPORT_ITEMS["map"] = ("Maps", "Figs. 09, 13 (two parameters)",
                        "regime and hysteresis map over two parameters")
-
-
-def map_tile_files(wildcards):
-    return [stage_output("map_tile", "tile").format(map=wildcards.map, block=f"{b:03d}",
-                                                    chunk=f"{k:03d}")
-            for b, k in tiles(MAPS[wildcards.map])]
-
-
-def map_figure_files(name):
-    stem = f"{OUT}/figures/map_{name}"
-    return {"pdf": f"{stem}.pdf",
-            "png": report_item(f"{stem}.png", "map") if name == REPORT_MAP else f"{stem}.png"}
 
 
 rule map_tile:
@@ -52,7 +40,8 @@ rule assemble_map:
     message:
         "Map {wildcards.map}: assembling the tiles into the map dataset"
     input:
-        tiles=map_tile_files,
+        tiles=lambda w: [stage_output("map_tile", "tile").format(
+            map=w.map, block=f"{b:03d}", chunk=f"{k:03d}") for b, k in tiles(MAPS[w.map])],
     output:
         map=stage_output("assemble_map", "map"),
     params:
@@ -78,7 +67,9 @@ for _map in MAPS:
         input:
             stage_output("assemble_map", "map").format(map=_map),
         output:
-            **map_figure_files(_map),
+            pdf=f"{OUT}/figures/map_{_map}.pdf",
+            png=(report_item(f"{OUT}/figures/map_{_map}.png", "map") if _map == REPORT_MAP
+                 else f"{OUT}/figures/map_{_map}.png"),
         params:
             name=_map,
             # the paper's sweeps in the map's plane, drawn as lines (and for the caption)
