@@ -63,4 +63,4 @@ maps:
   speed_friction:
     inner: {parameter: omega, start: 0.5, stop: 3.5, points: 12, chunks: 2, overlap: 2}
     outer: {parameter: friction_coefficient, start: 0.0, stop: 0.09, points: 4, blocks: 2}
-    extend_record: [120]
+    extend_record: [96]
