@@ -85,8 +85,6 @@ def map_tile(config: Mapping, name: str, block: int, chunk: int, mesh_stiffness=
             "inner_value": ("value", values[i0:i1],
                             {"long_name": inner.long_name, "units": inner.unit}),
         })
-    tile["lle"].attrs["long_name"] = ("largest Lyapunov exponent per mesh period of the "
-                                      "coupled subsystem over record_periods")
     tile.attrs.update({"map": name, "block": block, "chunk": chunk, **_map_attrs(spec)})
     return tile
 
