@@ -12,9 +12,10 @@ import numpy as np
 import pytest
 import xarray as xr
 
+from geardyn.analysis.regimes import CHAOTIC
 from geardyn.config import load_config
 from geardyn.errors import ConfigError
-from geardyn.maps.compute import HYSTERESIS_RTOL, hysteresis
+from geardyn.maps.assemble import HYSTERESIS_RTOL, hysteresis
 from geardyn.maps.grid import sweeps_in_plane
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -64,15 +65,17 @@ def test_cli_errors_are_one_line(tmp_path, args, words):
 
 
 def test_hysteresis_codes():
-    """Hand-made up/down labels: equal (0), same regime with dynamic factors 2 % apart
-    (1, above the 1 % threshold), 0.5 % apart (0), different regimes (2)."""
+    """Hand-made up/down labels: equal (0), period 1 with dynamic factors 2 % apart (1,
+    above the 1 % threshold), 0.5 % apart (0), different regimes (2), both chaotic with
+    factors 20 % apart (0: a chaotic record's maximum is a finite-sample statistic)."""
     assert HYSTERESIS_RTOL == pytest.approx(0.01)
-    regime = np.array([[[1, 1, 1, 1]], [[1, 1, 1, 34]]])
-    factor = np.array([[[2.0, 2.0, 2.0, 2.0]], [[2.0, 2.04, 2.01, 2.0]]])
+    chaos = CHAOTIC
+    regime = np.array([[[1, 1, 1, 1, chaos]], [[1, 1, 1, chaos, chaos]]])
+    factor = np.array([[[2.0, 2.0, 2.0, 2.0, 3.0]], [[2.0, 2.04, 2.01, 2.0, 3.6]]])
     ds = xr.Dataset({"regime": (("direction", "a", "b"), regime),
                      "dynamic_factor": (("direction", "a", "b"), factor)},
                     coords={"direction": ["up", "down"]})
-    assert hysteresis(ds).values.tolist() == [[0, 1, 0, 2]]
+    assert hysteresis(ds).values.tolist() == [[0, 1, 0, 2, 0]]
 
 
 def test_sweeps_in_the_plane_of_the_test_map():

@@ -15,7 +15,8 @@ from geardyn.analysis.stage import ANALYSE_CHUNK, ASSEMBLE_SWEEP
 from geardyn.config import load_config
 from geardyn.dynamics.stage import SWEEP_CHUNK
 from geardyn.io import read_dataset, write_dataset
-from geardyn.maps.compute import SWEEP_VARIABLES, INDICATOR_VARIABLES, assemble_map, map_tile
+from geardyn.maps.assemble import assemble_map
+from geardyn.maps.compute import INDICATOR_VARIABLES, SWEEP_VARIABLES, map_tile
 from geardyn.maps.grid import outer_values, row_sweep, tiles
 from geardyn.maps.stage import MAP_TILE
 

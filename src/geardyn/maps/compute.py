@@ -1,5 +1,4 @@
-"""One map tile (outer block × inner chunk), integrated and labelled, and the assembled
-map (docs/maps.md).
+"""One map tile (outer block × inner chunk), integrated and labelled (docs/maps.md).
 
 A tile runs, for every row of its block, the chains of its inner chunk
 (:func:`geardyn.dynamics.sweep.chunk_plans` of the row's sweep) in one
@@ -12,7 +11,7 @@ labels it with :func:`geardyn.analysis.record_extension.analyse_chunk` (record e
 from __future__ import annotations
 
 import json
-from typing import Mapping, Sequence
+from typing import Mapping
 
 import numpy as np
 import xarray as xr
@@ -27,12 +26,6 @@ from .grid import block_range, outer_values, row_sweep
 INDICATOR_VARIABLES = ("regime", "period_n", "lle", "k01", "indicators_agree", "record_periods")
 SWEEP_VARIABLES = ("dynamic_factor", "separation_fraction", "status")
 DIMS = ("direction", "row", "value")
-
-HYSTERESIS_RTOL = 1.0e-2
-"""Relative difference of the dynamic factor above which equal regimes of the two
-directions count as different attractors: the same attractor reached from both sides
-agrees to the integration error (< 1e-6), distinct ones (jumps) differ by percents."""
-HYSTERESIS_MEANINGS = "same_response same_regime_other_response other_regime"
 
 
 def row_config(config: Mapping, name: str, outer_value: float) -> dict:
@@ -94,54 +87,3 @@ def _map_attrs(spec: Mapping) -> dict:
     return {"inner_parameter": inner, "outer_parameter": outer,
             "inner_units": PARAMETERS[inner].unit, "outer_units": PARAMETERS[outer].unit,
             "fixed_scalars_json": json.dumps(spec.get("set", {}), sort_keys=True)}
-
-
-def assemble_map(tiles: Sequence[xr.Dataset]) -> xr.Dataset:
-    """Join the tiles of one map (checking that they tile the grid once) into the map
-    dataset: both parameters, named as in the config (SI), are dimension coordinates."""
-    first = tiles[0]
-    n_rows = sum(t.sizes["row"] for t in tiles if int(t["value"][0]) == 0)
-    n_values = sum(t.sizes["value"] for t in tiles if int(t["row"][0]) == 0)
-    n_dir = first.sizes["direction"]
-    seen = np.zeros((n_rows, n_values), dtype=int)
-    data = {k: np.zeros((n_dir, n_rows, n_values), dtype=first[k].dtype) for k in first.data_vars}
-    outer, inner = np.full(n_rows, np.nan), np.full(n_values, np.nan)
-    for t in tiles:
-        rows, vals = t["row"].values, t["value"].values
-        if rows.max() >= n_rows or vals.max() >= n_values:
-            raise ValueError(f"map {first.attrs['map']}: tile ({t.attrs['block']}, "
-                             f"{t.attrs['chunk']}) lies outside the grid of the first row/column")
-        seen[np.ix_(rows, vals)] += 1
-        for k in data:
-            data[k][:, rows[:, None], vals[None, :]] = t[k].transpose(*DIMS).values
-        outer[rows], inner[vals] = t["outer_value"].values, t["inner_value"].values
-    if not np.all(seen == 1):
-        raise ValueError(f"map {first.attrs['map']}: tiles do not cover every (row, value) "
-                         "exactly once")
-    a = first.attrs
-    op, ip = a["outer_parameter"], a["inner_parameter"]
-    ds = xr.Dataset(
-        {k: (("direction", op, ip), v, dict(first[k].attrs)) for k, v in data.items()},
-        coords={"direction": first["direction"],
-                op: (op, outer, dict(first["outer_value"].attrs)),
-                ip: (ip, inner, dict(first["inner_value"].attrs))})
-    ds.attrs.update({k: v for k, v in a.items() if k not in ("block", "chunk")})
-    if set(ds["direction"].values) == {"up", "down"}:
-        ds["hysteresis"] = hysteresis(ds)
-    return ds
-
-
-def hysteresis(ds: xr.Dataset) -> xr.DataArray:
-    """Where the up and down runs disagree: 0 same response, 1 same regime but a dynamic
-    factor differing by more than :data:`HYSTERESIS_RTOL` (another attractor of the same
-    kind, e.g. across a jump), 2 different regimes."""
-    up, down = ds.sel(direction="up"), ds.sel(direction="down")
-    other_regime = up["regime"] != down["regime"]
-    scale = np.maximum(np.abs(up["dynamic_factor"]), np.abs(down["dynamic_factor"]))
-    other_response = np.abs(up["dynamic_factor"] - down["dynamic_factor"]) > HYSTERESIS_RTOL * scale
-    code = np.where(other_regime, 2, np.where(other_response, 1, 0)).astype(np.int8)
-    return xr.DataArray(code, dims=up["regime"].dims, attrs={
-        "long_name": "disagreement of the up and down runs (coexisting attractors)",
-        "units": "1", "flag_values": np.array([0, 1, 2], dtype=np.int8),
-        "flag_meanings": HYSTERESIS_MEANINGS,
-        "comment": f"1: equal regimes, dynamic factors differ by > {HYSTERESIS_RTOL:g} relative"})

@@ -44,7 +44,7 @@ def run_map_tile(config, inputs, outputs, *, map, block, chunk, log=None, **_):
 def run_assemble_map(config, inputs, outputs, *, map, log=None, **_):
     """Join the tiles of one map into its dataset."""
     from ..dynamics.simulate import solver_settings
-    from .compute import assemble_map
+    from .assemble import assemble_map
 
     (tiles,) = open_inputs(inputs, "tiles")
     ds = assemble_map(tiles)
@@ -67,7 +67,7 @@ MAP_TILE = Stage(
     run=run_map_tile, help="integrate and label one tile (outer block x inner chunk) of a map")
 
 ASSEMBLE_MAP = Stage(
-    "assemble_map", sections=_MAP_SECTIONS, modules=("geardyn.maps.compute",),
+    "assemble_map", sections=_MAP_SECTIONS, modules=("geardyn.maps.assemble",),
     inputs=lambda config: ("tiles",), select=map_config,
     outputs={"map": Output("datasets/map_{map}.nc", "Regime map {map}")},
     run=run_assemble_map, help="join the tiles of a map into its dataset")

@@ -17,7 +17,7 @@ from .bifurcation import REGIME_STYLE, axis_label, regime_group, regime_meanings
 from .common import figure_style, panel_label, save_figure
 
 # hysteresis codes (flag_meanings of the map's `hysteresis`): colour and legend label
-HYSTERESIS_STYLE = (("#ffffff", "up = down"), ("#f4b183", "same regime, other attractor"),
+HYSTERESIS_STYLE = (("#ffffff", "up = down"), ("#f4b183", "same period, other attractor"),
                     ("#b2182b", "other regime"))
 SWEEP_LINE_COLOR = "k"
 LLE_LIMIT = 0.2   # per mesh period: the colour scale saturates beyond ±0.2 (chaos ~0.05–0.3)
