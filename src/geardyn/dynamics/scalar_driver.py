@@ -1,0 +1,166 @@
+"""The scalar (trajectory-major) driver: the time loop of one trajectory, its statistics,
+Poincaré samples, Benettin λ1 and divergence freeze, and the block and threaded drivers.
+
+Each trajectory's tables ``tab[b]`` (steps × 3 nodes × quantities, ~30 kB at 256 steps)
+are contiguous and its 16 constants and 10 states live in registers (tuples) for its
+whole time loop.  It is the reference the SIMD driver (:mod:`.simd`) equals bit for bit.
+"""
+
+from __future__ import annotations
+
+import numba as nb
+import numpy as np
+
+from .crossing import _first_crossing, _regions_changed, _split_step
+from .rhs import _JIT, _force, _node, _params, _rk4, _rk4_tangent
+
+# statistics columns
+(S_X_MIN, S_X_MAX, S_X_SQ, S_F_MIN, S_F_MAX, S_F_INT, S_T_SEP, S_T_BACK, S_T_TOTAL) = range(9)
+N_STATS = 9
+# status codes (CF flag_values of the datasets)
+STATUS_OK, STATUS_NONFINITE, STATUS_BOUND = 0, 1, 2
+STATUS_MEANINGS = "ok diverged_non_finite diverged_bound_exceeded"
+
+
+@nb.njit(inline="always", **_JIT)
+def _divergence(y, bound):
+    """Status of a state: non-finite (any entry), beyond ``bound`` (any |entry|), or ok."""
+    status = STATUS_OK
+    for k in range(10):
+        if not np.isfinite(y[k]):
+            return STATUS_NONFINITE
+        if abs(y[k]) > bound:
+            status = STATUS_BOUND
+    return status
+
+
+@nb.njit(inline="always", **_JIT)
+def _freeze(b, rec, n_record, tangent, Y, poincare, stats, lle):
+    """Outputs of a diverged trajectory b at record period ``rec`` (< 0: in the transient):
+    state 0 (the caller restarts the chain), this and later Poincaré points, the
+    statistics and λ1 NaN."""
+    for k in range(10):
+        Y[b, k] = 0.0
+    for r in range(max(rec, 0), n_record):
+        for k in range(10):
+            poincare[b, r, k] = np.nan
+    for col in range(N_STATS):
+        stats[b, col] = np.nan
+    if tangent:
+        lle[b] = np.nan
+
+
+@nb.njit(**_JIT)
+def _integrate_one(Y, tab, h, par, n_transient, n_record, locate, bound,
+                   poincare, stats, status, traj, traj_force, lle, b):
+    """The whole time loop of trajectory b (see :func:`integrate_block`)."""
+    n_steps = h.shape[1]
+    tangent = lle.shape[0] > 0
+    record_traj = traj.shape[1] > 0
+    p = _params(par, b)
+    y = (Y[b, 0], Y[b, 1], Y[b, 2], Y[b, 3], Y[b, 4], Y[b, 5], Y[b, 6], Y[b, 7], Y[b, 8], Y[b, 9])
+    c = 1.0 / np.sqrt(6.0)
+    v = (c, c, c, c, c, c)
+    x_min, x_max, x_sq = np.inf, -np.inf, 0.0
+    f_min, f_max, f_int = np.inf, -np.inf, 0.0
+    t_sep, t_back, t_total, log_growth = 0.0, 0.0, 0.0, 0.0
+    status[b] = STATUS_OK
+    for period in range(n_transient + n_record):
+        rec = period - n_transient
+        if rec >= 0:
+            for k in range(10):
+                poincare[b, rec, k] = y[k]
+            if record_traj:
+                j = rec * n_steps
+                for k in range(10):
+                    traj[b, j, k] = y[k]
+                traj_force[b, j] = _force(y, _node(tab, 0, 0, b), p)
+        for i in range(n_steps):
+            hi = h[b, i]
+            q0, qm, q1 = _node(tab, i, 0, b), _node(tab, i, 1, b), _node(tab, i, 2, b)
+            if tangent:
+                yn, vn = _rk4_tangent(y, v, hi, q0, qm, q1, p)
+            else:
+                yn, vn = _rk4(y, hi, q0, qm, q1, p), v
+            if locate and _regions_changed(y, yn, q0[3], q1[3], p):
+                theta = _first_crossing(y, yn, q0, q1, hi, p)
+                if theta > 0.0:
+                    yn, vn = _split_step(y, v, tangent, theta, tab, i, hi, p, b)
+            y, v = yn, vn
+            if rec >= 0:
+                delta = y[0] + y[2] - y[4]
+                f = _force(y, q1, p)
+                x_min = min(x_min, y[0])
+                x_max = max(x_max, y[0])
+                x_sq += y[0] * y[0] * hi
+                f_min = min(f_min, f)
+                f_max = max(f_max, f)
+                f_int += f * hi
+                t_total += hi
+                if delta < -q1[3]:
+                    t_back += hi
+                elif delta <= q1[3]:
+                    t_sep += hi
+                if record_traj:
+                    j = rec * n_steps + i + 1
+                    for k in range(10):
+                        traj[b, j, k] = y[k]
+                    traj_force[b, j] = f
+        if tangent:  # renormalise once per period (Benettin)
+            norm = np.sqrt(v[0] ** 2 + v[1] ** 2 + v[2] ** 2 + v[3] ** 2 + v[4] ** 2 + v[5] ** 2)
+            if rec >= 0:
+                log_growth += np.log(norm)
+            w = 1.0 / norm
+            v = (v[0] * w, v[1] * w, v[2] * w, v[3] * w, v[4] * w, v[5] * w)
+        # divergence check once per period: non-finite or beyond the bound
+        status[b] = _divergence(y, bound)
+        if status[b] != STATUS_OK:  # freeze: records stay NaN, the caller restarts
+            _freeze(b, rec, n_record, tangent, Y, poincare, stats, lle)
+            return
+    for k in range(10):
+        Y[b, k] = y[k]
+    stats[b, S_X_MIN], stats[b, S_X_MAX], stats[b, S_X_SQ] = x_min, x_max, x_sq
+    stats[b, S_F_MIN], stats[b, S_F_MAX], stats[b, S_F_INT] = f_min, f_max, f_int
+    stats[b, S_T_SEP], stats[b, S_T_BACK], stats[b, S_T_TOTAL] = t_sep, t_back, t_total
+    if tangent:
+        lle[b] = log_growth / max(n_record, 1)
+
+
+@nb.njit(**_JIT)
+def integrate_block(Y, tab, h, par, n_transient, n_record, locate, bound,
+                    poincare, stats, status, traj, traj_force, lle, b0, b1):
+    """Advance trajectories b0 ≤ b < b1, one after the other, in one thread.
+
+    Y : (B, 10) state, updated in place.  tab : (B, N, 3, Q) phase tables.  h : (B, N)
+    step lengths in τ.  par : (B, 16) constants.  poincare : (B, n_record, 10) out.
+    stats : (B, N_STATS) out.  status : (B,) int8 out.  traj : (B, T, 10) with
+    T = n_record·N + 1, or T = 0; traj_force : (B, T).  lle : (B,) out, or size 0: the
+    largest Lyapunov exponent of the coupled δ-subsystem per mesh period over the recorded
+    periods, from a tangent vector renormalised every period (Benettin).  A diverged
+    trajectory is frozen (state zeroed, NaN records) at the end of the period it
+    diverged in.
+    """
+    for b in range(b0, b1):
+        _integrate_one(Y, tab, h, par, n_transient, n_record, locate, bound,
+                       poincare, stats, status, traj, traj_force, lle, b)
+
+
+@nb.njit(parallel=True, **_JIT)
+def integrate_parallel(Y, tab, h, par, n_transient, n_record, locate, bound,
+                       poincare, stats, status, traj, traj_force, lle, block):
+    """:func:`integrate_block` over blocks of ``block`` trajectories in parallel threads."""
+    n = Y.shape[0]
+    n_blocks = (n + block - 1) // block
+    for k in nb.prange(n_blocks):
+        integrate_block(Y, tab, h, par, n_transient, n_record, locate, bound,
+                        poincare, stats, status, traj, traj_force, lle, k * block,
+                        min(n, (k + 1) * block))
+
+
+def allocate_outputs(n_batch: int, n_record: int, n_steps: int, record_trajectory: bool,
+                     lyapunov: bool = False):
+    """Output arrays for :func:`integrate_block` (poincare, stats, status, traj, force, lle)."""
+    t = n_record * n_steps + 1 if record_trajectory else 0
+    return (np.full((n_batch, n_record, 10), np.nan), np.zeros((n_batch, N_STATS)),
+            np.zeros(n_batch, dtype=np.int8), np.zeros((n_batch, t, 10)),
+            np.zeros((n_batch, t)), np.full(n_batch if lyapunov else 0, np.nan))
