@@ -124,3 +124,19 @@ def _split_step(y, v, tangent, theta, tab, i, h, p, b):
         if theta < 0.0:
             break
     return yt, vt
+
+
+@nb.njit(inline="always", **_JIT)
+def _step(y, v, tangent, locate, tab, i, h, p, b):
+    """Grid step i of trajectory b as the time loop takes it: one RK4 step (with the
+    tangent vector ``v`` if ``tangent``), redone in pieces if it crosses a dead zone."""
+    q0, qm, q1 = _node(tab, i, 0, b), _node(tab, i, 1, b), _node(tab, i, 2, b)
+    if tangent:
+        yn, vn = _rk4_tangent(y, v, h, q0, qm, q1, p)
+    else:
+        yn, vn = _rk4(y, h, q0, qm, q1, p), v
+    if locate and _regions_changed(y, yn, q0[3], q1[3], p):
+        theta = _first_crossing(y, yn, q0, q1, h, p)
+        if theta > 0.0:
+            yn, vn = _split_step(y, v, tangent, theta, tab, i, h, p, b)
+    return yn, vn

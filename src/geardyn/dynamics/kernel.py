@@ -30,7 +30,7 @@ from .rhs import (_JIT, P_2ZETA, P_BPX, P_BPY, P_BSX, P_BSY, P_CPX, P_CPY, P_CSX
 from .scalar_driver import (N_STATS, S_F_INT, S_F_MAX, S_F_MIN, S_T_BACK, S_T_SEP,
                             S_T_TOTAL, S_X_MAX, S_X_MIN, S_X_SQ, STATUS_BOUND,
                             STATUS_MEANINGS, STATUS_NONFINITE, STATUS_OK, _divergence,
-                            _freeze, _integrate_one, allocate_outputs, integrate_block,
+                            _freeze, allocate_outputs, integrate_block,
                             integrate_parallel)
 from .simd import integrate_simd_block, integrate_simd_parallel
 
@@ -43,6 +43,6 @@ __all__ = [
     "integrate_simd_parallel",
     # the building blocks the friction-model kernel and the continuation map reuse
     "_JIT", "_MAX_SPLITS", "_axpy6", "_axpy10", "_deriv", "_divergence", "_first_crossing",
-    "_force", "_freeze", "_hermite_root", "_integrate_one", "_jv", "_node", "_params",
+    "_force", "_freeze", "_hermite_root", "_jv", "_node", "_params",
     "_quad", "_regions_changed", "_rk4", "_rk4_sum", "_rk4_tangent", "_split_step",
 ]

@@ -1,18 +1,27 @@
-"""The scalar (trajectory-major) driver: the time loop of one trajectory, its statistics,
-Poincaré samples, Benettin λ1 and divergence freeze, and the block and threaded drivers.
+"""The scalar (trajectory-major) driver: the time loop of one trajectory (statistics,
+Poincaré samples, Benettin λ1, divergence freeze) and the block and threaded drivers.
 
 Each trajectory's tables ``tab[b]`` (steps × 3 nodes × quantities, ~30 kB at 256 steps)
-are contiguous and its 16 constants and 10 states live in registers (tuples) for its
-whole time loop.  It is the reference the SIMD driver (:mod:`.simd`) equals bit for bit.
+are contiguous and its constants and 10 states live in registers (tuples) for its whole
+time loop.  It is the reference the SIMD driver (:mod:`.simd`) equals bit for bit.
+
+The loop is shared by the kernel models (eq. (37) here, the friction models of
+:mod:`.variants`): a model is a marker instance from :func:`kernel_model` whose type
+carries its constants, initial tangent vector, grid step and tangent rescaling; numba
+compiles (and caches) one specialisation of the loop per model type.
 """
 
 from __future__ import annotations
 
+from collections import namedtuple
+
 import numba as nb
 import numpy as np
+from numba.core import types
+from numba.extending import overload
 
-from .crossing import _first_crossing, _regions_changed, _split_step
-from .rhs import _JIT, _force, _node, _params, _rk4, _rk4_tangent
+from .crossing import _step
+from .rhs import _JIT, _force, _node, _params
 
 # statistics columns
 (S_X_MIN, S_X_MAX, S_X_SQ, S_F_MIN, S_F_MAX, S_F_INT, S_T_SEP, S_T_BACK, S_T_TOTAL) = range(9)
@@ -20,6 +29,65 @@ N_STATS = 9
 # status codes (CF flag_values of the datasets)
 STATUS_OK, STATUS_NONFINITE, STATUS_BOUND = 0, 1, 2
 STATUS_MEANINGS = "ok diverged_non_finite diverged_bound_exceeded"
+
+
+def kernel_model(name, module, params, tangent0, step, rescaled):
+    """The marker instance of a kernel model for :func:`drive_block` / :func:`drive_parallel`.
+
+    Its class (``name`` in ``module``, where it must be bound to that name so cached
+    specialisations find it) carries the model's jitted parts, with these signatures:
+    ``params(kind, par, b)`` → constants of trajectory b; ``tangent0(kind)`` → the
+    initial tangent vector (a tuple; its length is the model's); ``step(kind, y, v,
+    tangent, locate, tab, i, h, p, b)`` → (y, v) after grid step i; ``rescaled(kind, v,
+    w)`` → v·w.  Tables hold k̄ and b̄_h in the columns of :mod:`.tables`."""
+    cls = namedtuple(name, (), module=module)
+    cls.params, cls.tangent0 = staticmethod(params), staticmethod(tangent0)
+    cls.step, cls.rescaled = staticmethod(step), staticmethod(rescaled)
+    return cls
+
+
+def _model_params(kind, par, b):
+    raise NotImplementedError  # typed by the overload below, inside jitted code only
+
+
+def _model_tangent0(kind):
+    raise NotImplementedError
+
+
+def _model_step(kind, y, v, tangent, locate, tab, i, h, p, b):
+    raise NotImplementedError
+
+
+def _model_rescaled(kind, v, w):
+    raise NotImplementedError
+
+
+def _is_model(kind):
+    return isinstance(kind, types.BaseNamedTuple) and hasattr(kind.instance_class, "step")
+
+
+@overload(_model_params, inline="always")
+def _ov_params(kind, par, b):
+    if _is_model(kind):
+        return kind.instance_class.params
+
+
+@overload(_model_tangent0, inline="always")
+def _ov_tangent0(kind):
+    if _is_model(kind):
+        return kind.instance_class.tangent0
+
+
+@overload(_model_step, inline="always")
+def _ov_step(kind, y, v, tangent, locate, tab, i, h, p, b):
+    if _is_model(kind):
+        return kind.instance_class.step
+
+
+@overload(_model_rescaled, inline="always")
+def _ov_rescaled(kind, v, w):
+    if _is_model(kind):
+        return kind.instance_class.rescaled
 
 
 @nb.njit(inline="always", **_JIT)
@@ -51,16 +119,15 @@ def _freeze(b, rec, n_record, tangent, Y, poincare, stats, lle):
 
 
 @nb.njit(**_JIT)
-def _integrate_one(Y, tab, h, par, n_transient, n_record, locate, bound,
+def _integrate_one(kind, Y, tab, h, par, n_transient, n_record, locate, bound,
                    poincare, stats, status, traj, traj_force, lle, b):
-    """The whole time loop of trajectory b (see :func:`integrate_block`)."""
+    """The whole time loop of trajectory b of model ``kind`` (see :func:`integrate_block`)."""
     n_steps = h.shape[1]
     tangent = lle.shape[0] > 0
     record_traj = traj.shape[1] > 0
-    p = _params(par, b)
+    p = _model_params(kind, par, b)
     y = (Y[b, 0], Y[b, 1], Y[b, 2], Y[b, 3], Y[b, 4], Y[b, 5], Y[b, 6], Y[b, 7], Y[b, 8], Y[b, 9])
-    c = 1.0 / np.sqrt(6.0)
-    v = (c, c, c, c, c, c)
+    v = _model_tangent0(kind)
     x_min, x_max, x_sq = np.inf, -np.inf, 0.0
     f_min, f_max, f_int = np.inf, -np.inf, 0.0
     t_sep, t_back, t_total, log_growth = 0.0, 0.0, 0.0, 0.0
@@ -77,17 +144,9 @@ def _integrate_one(Y, tab, h, par, n_transient, n_record, locate, bound,
                 traj_force[b, j] = _force(y, _node(tab, 0, 0, b), p)
         for i in range(n_steps):
             hi = h[b, i]
-            q0, qm, q1 = _node(tab, i, 0, b), _node(tab, i, 1, b), _node(tab, i, 2, b)
-            if tangent:
-                yn, vn = _rk4_tangent(y, v, hi, q0, qm, q1, p)
-            else:
-                yn, vn = _rk4(y, hi, q0, qm, q1, p), v
-            if locate and _regions_changed(y, yn, q0[3], q1[3], p):
-                theta = _first_crossing(y, yn, q0, q1, hi, p)
-                if theta > 0.0:
-                    yn, vn = _split_step(y, v, tangent, theta, tab, i, hi, p, b)
-            y, v = yn, vn
+            y, v = _model_step(kind, y, v, tangent, locate, tab, i, hi, p, b)
             if rec >= 0:
+                q1 = _node(tab, i, 2, b)
                 delta = y[0] + y[2] - y[4]
                 f = _force(y, q1, p)
                 x_min = min(x_min, y[0])
@@ -107,11 +166,13 @@ def _integrate_one(Y, tab, h, par, n_transient, n_record, locate, bound,
                         traj[b, j, k] = y[k]
                     traj_force[b, j] = f
         if tangent:  # renormalise once per period (Benettin)
-            norm = np.sqrt(v[0] ** 2 + v[1] ** 2 + v[2] ** 2 + v[3] ** 2 + v[4] ** 2 + v[5] ** 2)
+            sq = 0.0
+            for k in range(len(v)):
+                sq += v[k] ** 2
+            norm = np.sqrt(sq)
             if rec >= 0:
                 log_growth += np.log(norm)
-            w = 1.0 / norm
-            v = (v[0] * w, v[1] * w, v[2] * w, v[3] * w, v[4] * w, v[5] * w)
+            v = _model_rescaled(kind, v, 1.0 / norm)
         # divergence check once per period: non-finite or beyond the bound
         status[b] = _divergence(y, bound)
         if status[b] != STATUS_OK:  # freeze: records stay NaN, the caller restarts
@@ -127,9 +188,52 @@ def _integrate_one(Y, tab, h, par, n_transient, n_record, locate, bound,
 
 
 @nb.njit(**_JIT)
+def drive_block(kind, Y, tab, h, par, n_transient, n_record, locate, bound,
+                poincare, stats, status, traj, traj_force, lle, b0, b1):
+    """Trajectories b0 ≤ b < b1 of model ``kind``, one after the other, in one thread."""
+    for b in range(b0, b1):
+        _integrate_one(kind, Y, tab, h, par, n_transient, n_record, locate, bound,
+                       poincare, stats, status, traj, traj_force, lle, b)
+
+
+@nb.njit(parallel=True, **_JIT)
+def drive_parallel(kind, Y, tab, h, par, n_transient, n_record, locate, bound,
+                   poincare, stats, status, traj, traj_force, lle, block):
+    """:func:`drive_block` over blocks of ``block`` trajectories in parallel threads."""
+    n = Y.shape[0]
+    for k in nb.prange((n + block - 1) // block):
+        drive_block(kind, Y, tab, h, par, n_transient, n_record, locate, bound,
+                    poincare, stats, status, traj, traj_force, lle, k * block,
+                    min(n, (k + 1) * block))
+
+
+# ---- eq. (37): the default model -----------------------------------------------------
+
+def _default_params(kind, par, b):
+    return _params(par, b)
+
+
+def _default_tangent0(kind):
+    c = 1.0 / np.sqrt(6.0)  # unit vector of the coupled δ-subsystem
+    return (c, c, c, c, c, c)
+
+
+def _default_step(kind, y, v, tangent, locate, tab, i, h, p, b):
+    return _step(y, v, tangent, locate, tab, i, h, p, b)
+
+
+def _default_rescaled(kind, v, w):
+    return (v[0] * w, v[1] * w, v[2] * w, v[3] * w, v[4] * w, v[5] * w)
+
+
+DefaultModel = kernel_model("DefaultModel", __name__, _default_params, _default_tangent0,
+                            _default_step, _default_rescaled)
+DEFAULT = DefaultModel()
+
+
 def integrate_block(Y, tab, h, par, n_transient, n_record, locate, bound,
                     poincare, stats, status, traj, traj_force, lle, b0, b1):
-    """Advance trajectories b0 ≤ b < b1, one after the other, in one thread.
+    """Advance trajectories b0 ≤ b < b1 of eq. (37), one after the other, in one thread.
 
     Y : (B, 10) state, updated in place.  tab : (B, N, 3, Q) phase tables.  h : (B, N)
     step lengths in τ.  par : (B, 16) constants.  poincare : (B, n_record, 10) out.
@@ -140,21 +244,15 @@ def integrate_block(Y, tab, h, par, n_transient, n_record, locate, bound,
     trajectory is frozen (state zeroed, NaN records) at the end of the period it
     diverged in.
     """
-    for b in range(b0, b1):
-        _integrate_one(Y, tab, h, par, n_transient, n_record, locate, bound,
-                       poincare, stats, status, traj, traj_force, lle, b)
+    drive_block(DEFAULT, Y, tab, h, par, n_transient, n_record, locate, bound,
+                poincare, stats, status, traj, traj_force, lle, b0, b1)
 
 
-@nb.njit(parallel=True, **_JIT)
 def integrate_parallel(Y, tab, h, par, n_transient, n_record, locate, bound,
                        poincare, stats, status, traj, traj_force, lle, block):
     """:func:`integrate_block` over blocks of ``block`` trajectories in parallel threads."""
-    n = Y.shape[0]
-    n_blocks = (n + block - 1) // block
-    for k in nb.prange(n_blocks):
-        integrate_block(Y, tab, h, par, n_transient, n_record, locate, bound,
-                        poincare, stats, status, traj, traj_force, lle, k * block,
-                        min(n, (k + 1) * block))
+    drive_parallel(DEFAULT, Y, tab, h, par, n_transient, n_record, locate, bound,
+                   poincare, stats, status, traj, traj_force, lle, block)
 
 
 def allocate_outputs(n_batch: int, n_record: int, n_steps: int, record_trajectory: bool,

@@ -28,7 +28,7 @@ from .rhs import (_JIT, P_2ZETA, P_BPX, P_BPY, P_BSX, P_BSY, _force, _node, _par
                   _rk4_tangent, dead_zone)
 from .scalar_driver import (N_STATS, S_F_INT, S_F_MAX, S_F_MIN, S_T_BACK, S_T_SEP,
                             S_T_TOTAL, S_X_MAX, S_X_MIN, S_X_SQ, STATUS_OK, _divergence,
-                            _freeze, _integrate_one)
+                            DEFAULT, _freeze, _integrate_one)
 from .tables import N_QUANTITIES
 
 # rows of w: state, tangent, their step results, constants, the step's 3 × 5 node
@@ -276,7 +276,7 @@ def integrate_simd_block(Y, tab, h, par, n_transient, n_record, locate, bound,
                              poincare, stats, status, traj, traj_force, lle, g, g + n, 4)
         else:
             n = 1
-            _integrate_one(Y, tab, h, par, n_transient, n_record, locate, bound,
+            _integrate_one(DEFAULT, Y, tab, h, par, n_transient, n_record, locate, bound,
                            poincare, stats, status, traj, traj_force, lle, g)
         g += n
 

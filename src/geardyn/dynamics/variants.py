@@ -17,7 +17,8 @@ the three nodes at a fraction s of the step, which is the node value itself (bit
 bit) at s = 0, ½, 1.  The tangent vector has all 10 components (friction and the support
 angle couple X_s, X_p into the δ-subsystem); it starts with the X part zero, so with
 μ0 = 0 and β = 0 every output equals :mod:`.kernel`'s to the bit.  Only the scalar
-(trajectory-major) path exists: batches run trajectory after trajectory.
+(trajectory-major) path exists: batches run trajectory after trajectory, in the time
+loop and drivers of :mod:`.scalar_driver` (this module supplies the grid step).
 """
 
 from __future__ import annotations
@@ -25,11 +26,10 @@ from __future__ import annotations
 import numba as nb
 import numpy as np
 
-from .kernel import (N_STATS, P_2ZETA, P_BPX, P_BPY, P_BSX, P_BSY, P_CPX, P_CPY, P_CSX,
-                     P_CSY, P_FM, P_KPX, P_KPY, P_KSX, P_KSY, P_RP, P_RS, S_F_INT, S_F_MAX,
-                     S_F_MIN, S_T_BACK, S_T_SEP, S_T_TOTAL, S_X_MAX, S_X_MIN, S_X_SQ,
-                     STATUS_OK, _JIT, _MAX_SPLITS, _axpy10, _divergence, _first_crossing,
-                     _freeze, _regions_changed, _rk4_sum, dead_zone)
+from .crossing import _MAX_SPLITS, _first_crossing, _regions_changed
+from .rhs import (_JIT, P_2ZETA, P_BPX, P_BPY, P_BSX, P_BSY, P_CPX, P_CPY, P_CSX, P_CSY,
+                  P_FM, P_KPX, P_KPY, P_KSX, P_KSY, P_RP, P_RS, _axpy10, _rk4_sum, dead_zone)
+from .scalar_driver import drive_block, drive_parallel, kernel_model
 from .tables import (PAIR_ARM, PAIR_DIRECTION, PAIR_LOAD_FRICTION, PAIR_SLIDING, Q_BACKLASH,
                      Q_ERROR_ACCEL, Q_ERROR_RATE, Q_PAIR, Q_STIFFNESS)
 
@@ -202,99 +202,43 @@ def _step(y, v, tangent, locate, h, row, p):
     return yn, vn
 
 
-@nb.njit(inline="always", **_JIT)
-def _force(y, row, s, p):
-    return _c(row, s, Q_STIFFNESS) * dead_zone(y[0] + y[2] - y[4], _c(row, s, Q_BACKLASH)) \
-        + p[P_2ZETA] * (y[1] + y[3] - y[5])
+def _variant_params(kind, par, b):
+    return par[b]
 
 
-@nb.njit(**_JIT)
-def _integrate_one(Y, tab, h, par, n_transient, n_record, locate, bound,
-                   poincare, stats, status, traj, traj_force, lle, b):
-    n_steps = h.shape[1]
-    tangent = lle.shape[0] > 0
-    record_traj = traj.shape[1] > 0
-    p = par[b]
-    y = (Y[b, 0], Y[b, 1], Y[b, 2], Y[b, 3], Y[b, 4], Y[b, 5], Y[b, 6], Y[b, 7], Y[b, 8], Y[b, 9])
-    c = 1.0 / np.sqrt(6.0)
-    v = (c, c, c, c, c, c, 0.0, 0.0, 0.0, 0.0)  # as kernel.py's δ-subsystem vector
-    acc = np.empty(N_STATS)
-    acc[S_X_MIN], acc[S_X_MAX], acc[S_F_MIN], acc[S_F_MAX] = np.inf, -np.inf, np.inf, -np.inf
-    acc[S_X_SQ] = acc[S_F_INT] = acc[S_T_SEP] = acc[S_T_BACK] = acc[S_T_TOTAL] = 0.0
-    log_growth = 0.0
-    status[b] = STATUS_OK
-    for period in range(n_transient + n_record):
-        rec = period - n_transient
-        if rec >= 0:
-            for k in range(10):
-                poincare[b, rec, k] = y[k]
-            if record_traj:
-                for k in range(10):
-                    traj[b, rec * n_steps, k] = y[k]
-                traj_force[b, rec * n_steps] = _force(y, tab[b, 0], 0.0, p)
-        for i in range(n_steps):
-            hi = h[b, i]
-            row = tab[b, i]
-            y, v = _step(y, v, tangent, locate, hi, row, p)
-            if rec >= 0:
-                delta = y[0] + y[2] - y[4]
-                f = _force(y, row, 1.0, p)
-                bh = row[2, Q_BACKLASH]
-                acc[S_X_MIN] = min(acc[S_X_MIN], y[0])
-                acc[S_X_MAX] = max(acc[S_X_MAX], y[0])
-                acc[S_X_SQ] += y[0] * y[0] * hi
-                acc[S_F_MIN] = min(acc[S_F_MIN], f)
-                acc[S_F_MAX] = max(acc[S_F_MAX], f)
-                acc[S_F_INT] += f * hi
-                acc[S_T_TOTAL] += hi
-                if delta < -bh:
-                    acc[S_T_BACK] += hi
-                elif delta <= bh:
-                    acc[S_T_SEP] += hi
-                if record_traj:
-                    j = rec * n_steps + i + 1
-                    for k in range(10):
-                        traj[b, j, k] = y[k]
-                    traj_force[b, j] = f
-        if tangent:  # renormalise once per period (Benettin)
-            norm = np.sqrt(v[0] ** 2 + v[1] ** 2 + v[2] ** 2 + v[3] ** 2 + v[4] ** 2 + v[5] ** 2
-                           + v[6] ** 2 + v[7] ** 2 + v[8] ** 2 + v[9] ** 2)
-            if rec >= 0:
-                log_growth += np.log(norm)
-            w = 1.0 / norm
-            v = (v[0] * w, v[1] * w, v[2] * w, v[3] * w, v[4] * w, v[5] * w, v[6] * w,
-                 v[7] * w, v[8] * w, v[9] * w)
-        status[b] = _divergence(y, bound)
-        if status[b] != STATUS_OK:
-            _freeze(b, rec, n_record, tangent, Y, poincare, stats, lle)
-            return
-    for k in range(10):
-        Y[b, k] = y[k]
-    for k in range(N_STATS):
-        stats[b, k] = acc[k]
-    if tangent:
-        lle[b] = log_growth / max(n_record, 1)
+def _variant_tangent0(kind):
+    c = 1.0 / np.sqrt(6.0)  # the default kernel's δ-subsystem vector, X part zero
+    return (c, c, c, c, c, c, 0.0, 0.0, 0.0, 0.0)
 
 
-@nb.njit(**_JIT)
+def _variant_step(kind, y, v, tangent, locate, tab, i, h, p, b):
+    return _step(y, v, tangent, locate, h, tab[b, i], p)
+
+
+def _variant_rescaled(kind, v, w):
+    return (v[0] * w, v[1] * w, v[2] * w, v[3] * w, v[4] * w, v[5] * w, v[6] * w,
+            v[7] * w, v[8] * w, v[9] * w)
+
+
+# the time loop, block and threaded drivers are the default kernel's (scalar_driver)
+VariantModel = kernel_model("VariantModel", __name__, _variant_params, _variant_tangent0,
+                            _variant_step, _variant_rescaled)
+VARIANT = VariantModel()
+
+
 def integrate_block(Y, tab, h, par, n_transient, n_record, locate, bound,
                     poincare, stats, status, traj, traj_force, lle, b0, b1):
     """As :func:`.kernel.integrate_block`, with ``tab`` (B, N, 3, N_VARIANT_QUANTITIES)
     and ``par`` (B, N_PARAMS) of :func:`parameter_vector`."""
-    for b in range(b0, b1):
-        _integrate_one(Y, tab, h, par, n_transient, n_record, locate, bound,
-                       poincare, stats, status, traj, traj_force, lle, b)
+    drive_block(VARIANT, Y, tab, h, par, n_transient, n_record, locate, bound,
+                poincare, stats, status, traj, traj_force, lle, b0, b1)
 
 
-@nb.njit(parallel=True, **_JIT)
 def integrate_parallel(Y, tab, h, par, n_transient, n_record, locate, bound,
                        poincare, stats, status, traj, traj_force, lle, block):
     """:func:`integrate_block` over blocks of ``block`` trajectories in parallel threads."""
-    n = Y.shape[0]
-    for k in nb.prange((n + block - 1) // block):
-        integrate_block(Y, tab, h, par, n_transient, n_record, locate, bound,
-                        poincare, stats, status, traj, traj_force, lle, k * block,
-                        min(n, (k + 1) * block))
+    drive_parallel(VARIANT, Y, tab, h, par, n_transient, n_record, locate, bound,
+                   poincare, stats, status, traj, traj_force, lle, block)
 
 
 def right_hand_side(y, row, s, par):
