@@ -83,3 +83,13 @@ def test_labels_are_not_part_of_an_integration_config():
     sliced = SWEEP_CHUNK.config(config, sweep="s")
     assert "panel" not in sliced["sweeps"]["s"] and "figure" not in sliced["sweeps"]["s"]
     assert sliced["sweeps"]["s"]["points"] == 4
+
+
+def test_command_line_code_is_in_no_integration_digest():
+    # the helpers of the stages' cli.py (argument parsing, the JSON printer) live in
+    # geardyn.commands: editing them must not rerun an integration
+    for stage in (SWEEP_CHUNK, TRAJECTORY):
+        files = _rel(st.import_closure(stage.modules))
+        assert "stage.py" in files   # the contract itself is part of every stage
+        assert not {"commands.py", "cli.py"} & files
+        assert not any(f.endswith("/cli.py") for f in files)

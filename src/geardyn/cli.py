@@ -12,7 +12,7 @@ import sys
 
 from . import __version__
 from .errors import GeardynError
-from .stage import add_command, add_config_arguments, cli_config, print_json
+from .commands import add_command, add_config_arguments, cli_config, print_json
 
 # The stage packages whose cli.py contributes commands, in the order of the help text.
 COMMAND_PACKAGES = ("dynamics", "analysis", "stiffness", "friction", "backlash", "archive",
@@ -68,7 +68,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"geardyn {args.command}: error: {exc}", file=sys.stderr)
         return 2
     except BrokenPipeError:   # e.g. ``geardyn describe-dataset F | head``
-        from .stage import stdout_closed_ok
+        from .commands import stdout_closed_ok
 
         stdout_closed_ok()
         return 0

@@ -10,7 +10,8 @@ A stage (``geardyn/<stage>/stage.py``) declares, in one :class:`Stage`:
 * ``modules`` — the geardyn modules that compute it; the code digest is their import
   closure (:func:`import_closure`), computed from the source, never listed by hand;
 * ``run(config, inputs, outputs, **options)`` — the one entry point, called by the
-  workflow script (:func:`run_rule`) and by the stage's ``cli.py``.
+  workflow script (:func:`run_rule`) and by the stage's ``cli.py`` (built from
+  :mod:`geardyn.commands`, which no stage's code digest includes).
 
 ``workflow/rules/common.smk`` derives every rule's params, code digest and inputs from
 these declarations; docs/architecture.md has the recipe for a new stage.
@@ -18,17 +19,13 @@ these declarations; docs/architecture.md has the recipe for a new stage.
 
 from __future__ import annotations
 
-import argparse
 import ast
 import hashlib
-import json
-import math
-import sys
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable, Iterable, Mapping
 
-from .errors import ConfigError, DatasetError, GeardynError
+from .errors import DatasetError, GeardynError
 
 PACKAGE = "geardyn"
 PACKAGE_DIR = Path(__file__).resolve().parent
@@ -208,96 +205,6 @@ def run_rule(stage: Stage, smk) -> Any:
                          threads=smk.threads, **dict(smk.wildcards.items()))
 
 
-# ---- command line ----------------------------------------------------------------------
-def add_command(sub, name: str, help: str, description: str | None = None):
-    """A subcommand whose ``--help`` starts with what it does."""
-    return sub.add_parser(name, help=help, description=description or help[0].upper() + help[1:] + ".")
-
-
-def add_config_arguments(p: argparse.ArgumentParser) -> None:
-    """The ``--config C [--set key=value ...]`` pair every stage command takes."""
-    p.add_argument("--config", help="YAML config file (default: schema defaults only)")
-    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
-                   help="override a config key by dotted path, e.g. dynamics.omega=2.0")
-
-
-def cli_config(args) -> dict:
-    """The validated config of ``--config``/``--set``; a missing or unreadable file and
-    invalid YAML are one-line errors."""
-    import yaml
-
-    from .config import load_config
-
-    if args.config is not None and not Path(args.config).is_file():
-        raise ConfigError(f"--config {args.config}: no such file; allowed: a YAML config "
-                          "file, e.g. config/test.yaml")
-    try:
-        return load_config(args.config, args.set)
-    except yaml.YAMLError as exc:
-        where = f"--config {args.config}" if args.config else "--set"
-        mark = getattr(exc, "problem_mark", None)
-        line = f" (line {mark.line + 1}, column {mark.column + 1})" if mark else ""
-        raise ConfigError(f"{where}: invalid YAML{line}: {getattr(exc, 'problem', exc)}; "
-                          "allowed: YAML such as key.path=1.5") from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise ConfigError(f"--config {args.config}: cannot be read ({exc})") from None
-
-
-def add_input_arguments(p: argparse.ArgumentParser, *names: str) -> None:
-    """``--mesh-stiffness F`` etc.: upstream stage datasets a command may take."""
-    for name in names:
-        p.add_argument("--" + name.replace("_", "-"), dest=name, metavar="FILE",
-                       help=f"{name}.nc written by the {name} stage (default: computed "
-                            "in-process where the config needs it)")
-
-
-def cli_inputs(args, *names: str) -> dict:
-    return {n: getattr(args, n) for n in names if getattr(args, n, None)}
-
-
-def _json_safe(value):
-    """Builtins for JSON: numpy scalars as Python numbers, NaN/±inf ("not computed",
-    e.g. the 0-1 test on a periodic orbit) as null, so the output is strict JSON."""
-    if isinstance(value, Mapping):
-        return {str(k): _json_safe(v) for k, v in value.items()}
-    if isinstance(value, (list, tuple)):
-        return [_json_safe(v) for v in value]
-    if hasattr(value, "tolist") and not isinstance(value, (str, bytes)):
-        return _json_safe(value.tolist())
-    if isinstance(value, float) and not math.isfinite(value):
-        return None
-    return value
-
-
-def print_json(payload: Mapping) -> None:
-    """Print ``payload`` as strict JSON (RFC 8259: no NaN or Infinity tokens)."""
-    print(json.dumps(_json_safe(payload), indent=2, sort_keys=True, allow_nan=False))
-
-
-def non_negative(text: str) -> int:
-    """argparse type: an integer >= 0."""
-    value = int(text)
-    if value < 0:
-        raise argparse.ArgumentTypeError(f"value {value}: allowed: an integer >= 0")
-    return value
-
-
-def positive(text: str) -> int:
-    """argparse type: an integer >= 1."""
-    value = int(text)
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"value {value}: allowed: an integer >= 1")
-    return value
-
-
-def stdout_closed_ok() -> None:
-    """After output to a pipe that closed early (``| head``): exit quietly."""
-    import os
-
-    devnull = os.open(os.devnull, os.O_WRONLY)
-    os.dup2(devnull, sys.stdout.fileno())
-
-
 # ---- every stage -------------------------------------------------------------------------
 STAGE_PACKAGES = ("stiffness", "friction", "backlash", "dynamics", "analysis", "archive",
                   "continuation")
@@ -309,18 +216,3 @@ def all_stages() -> list[Stage]:
 
     return [s for p in STAGE_PACKAGES
             for s in importlib.import_module(f"{PACKAGE}.{p}.stage").STAGES]
-
-
-def upstream_datasets(stage: Stage, config: Mapping, given: Mapping[str, Any]) -> dict:
-    """The upstream datasets ``stage`` reads for ``config`` (what Snakemake would pass):
-    each read from ``given[name]`` (a path, one-line error if unreadable) or else built
-    in memory by the stage that declares it as an output (the CLI without Snakemake)."""
-    producers = {k: s for s in all_stages() for k in s.outputs}
-    out = {}
-    for name in stage.inputs(config):
-        if given.get(name):
-            out[name] = open_input(given[name], "--" + name.replace("_", "-"))
-        else:
-            producer = producers[name]
-            out[name] = producer.run(producer.config(config), {}, {})[name]
-    return out

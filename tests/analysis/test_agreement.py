@@ -48,3 +48,28 @@ def test_observable_must_be_an_analysed_state():
     a = sweep_indicators(ds)["k01"].values
     b = sweep_indicators(ds, observable="y_s")["k01"].values
     np.testing.assert_allclose(a[:, 1:], b[:, 1:], atol=1e-9)
+
+
+def test_json_lines_are_strict_json(tmp_path, capsys):
+    # banded_sweep has no stored indicators_agree, so "stored" is NaN ("not computed"):
+    # it must print as null, one strict JSON object per sweep (RFC 8259 has no NaN token)
+    import json
+
+    from geardyn.cli import main
+    from geardyn.io import write_dataset
+
+    ds = banded_sweep()
+    for name in ds.coords:   # the CF attributes write_dataset requires
+        ds[name].attrs.update({"long_name": name, **({"units": "1"} if name != "direction"
+                                                     and name != "state" else {})})
+    path = tmp_path / "bifurcation_test.nc"
+    write_dataset(ds, path, title="banded sweep", config={})
+    assert main(["agreement", str(path), str(path), "--json"]) == 0
+
+    def refuse(token):
+        raise ValueError(f"non-JSON token {token}")
+
+    lines = capsys.readouterr().out.splitlines()
+    assert len(lines) == 2
+    s = json.loads(lines[0], parse_constant=refuse)
+    assert s["stored"] is None and s["n"] == 3 and s["band_aware"] == 1.0

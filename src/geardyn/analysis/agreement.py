@@ -13,8 +13,6 @@ The recomputation sees only the stored record (``solver.recorded_periods``); the
 
 from __future__ import annotations
 
-import json
-
 import numpy as np
 
 from .indicators import AnalysisSettings, sweep_indicators
@@ -72,18 +70,14 @@ def agreement_summary(ds, *, observable: str = "x_sp",
     return out
 
 
-def print_agreement(datasets, observable: str = "x_sp", as_json: bool = False) -> None:
-    """Print the agreement summary of each sweep dataset (``geardyn agreement``)."""
+def print_agreement(datasets, observable: str = "x_sp") -> None:
+    """Print the agreement summary of each sweep dataset as a table (``geardyn agreement``)."""
     from ..io import read_dataset
 
-    if not as_json:
-        print(f"{'sweep':8s} {'n':>5s} {'stored':>7s} {'plain':>7s} {'band':>7s} {'banded':>6s} {'extended':>8s} "
-              + " ".join(f"{key:>19s}" for key, _ in CATEGORIES))
+    print(f"{'sweep':8s} {'n':>5s} {'stored':>7s} {'plain':>7s} {'band':>7s} {'banded':>6s} {'extended':>8s} "
+          + " ".join(f"{key:>19s}" for key, _ in CATEGORIES))
     for path in datasets:
         s = agreement_summary(read_dataset(path), observable=observable)
-        if as_json:
-            print(json.dumps(s))
-            continue
         print(f"{s['sweep']:8s} {s['n']:5d} {100 * s['stored']:6.1f}% {100 * s['plain']:6.1f}% "
               f"{100 * s['band_aware']:6.1f}% {s['banded']:6d} {s['extended']:8d} "
               + " ".join(f"{s[key]:19d}" for key, _ in CATEGORIES), flush=True)

@@ -3,7 +3,7 @@
 
 from __future__ import annotations
 
-from ..stage import add_command
+from ..commands import add_command, print_json
 
 
 def register(sub) -> None:
@@ -23,12 +23,18 @@ def _run_agreement(args) -> int:
     from pathlib import Path
 
     from ..errors import GeardynError
-    from .agreement import print_agreement
+    from ..io import read_dataset
+    from .agreement import agreement_summary, print_agreement
 
     for path in args.datasets:   # one-line error before any output
         if not Path(path).is_file():
             raise GeardynError(f"dataset {path}: no such file; allowed: bifurcation_*.nc")
-    print_agreement(args.datasets, args.observable, args.json)
+    if not args.json:
+        print_agreement(args.datasets, args.observable)
+        return 0
+    for path in args.datasets:
+        print_json(agreement_summary(read_dataset(path), observable=args.observable),
+                   one_line=True)
     return 0
 
 

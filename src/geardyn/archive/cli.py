@@ -6,7 +6,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from ..errors import GeardynError
-from ..stage import add_command, add_config_arguments, cli_config, print_json
+from ..commands import add_command, add_config_arguments, cli_config, print_json
 from .bundle import ArchiveError, cf_compliance_failures, dataset_markdown, run_files, verify_archive
 from .stage import STAGE
 

@@ -5,35 +5,29 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..stage import (add_command, add_config_arguments, add_input_arguments, cli_config,
-                     positive, print_json, upstream_datasets)
+from ..commands import cli_config, positive, print_json, stage_command, upstream_datasets
+from ..dynamics.cli import UPSTREAM
 from .stage import CONTINUATION
-
-UPSTREAM = ("mesh_stiffness", "friction_table")
 
 
 def register(sub) -> None:
-    p = add_command(sub, "orbit", "find the periodic orbit reached from rest by shooting; "
-                                  "print its Poincare point and Floquet multipliers")
-    add_config_arguments(p)
+    p = stage_command(sub, "orbit", "find the periodic orbit reached from rest by shooting; "
+                      "print its Poincare point and Floquet multipliers", inputs=UPSTREAM,
+                      json="print JSON (the only format)")
     p.add_argument("--period", type=positive, default=1,
                    help="period N in mesh periods (default 1)")
-    add_input_arguments(p, *UPSTREAM)
-    p.add_argument("--json", action="store_true", help="print JSON (the only format)")
     p.set_defaults(func=run_orbit)
 
-    p = add_command(sub, "continue", CONTINUATION.help)
-    add_config_arguments(p)
+    p = stage_command(sub, "continue", CONTINUATION.help, inputs=UPSTREAM,
+                      out="output NetCDF file")
     p.add_argument("--sweep", required=True, help="sweep name (config key under 'sweeps')")
     p.add_argument("--max-period", type=positive, default=2,
                    help="longest period switched onto at period doublings (default 2)")
-    add_input_arguments(p, *UPSTREAM)
-    p.add_argument("--out", required=True, help="output NetCDF file")
     p.set_defaults(func=run_continue)
 
 
 def _inputs(args, config) -> dict:
-    return upstream_datasets(CONTINUATION, config, {n: getattr(args, n) for n in UPSTREAM})
+    return upstream_datasets(CONTINUATION, config, vars(args))
 
 
 def orbit_payload(config, period: int = 1, mesh_stiffness=None, friction_table=None) -> dict:

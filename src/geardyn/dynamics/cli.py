@@ -4,42 +4,36 @@ sweeps, the analysis) stages without Snakemake, through the same entry points.""
 from __future__ import annotations
 
 from ..errors import ConfigError
-from ..stage import (add_command, add_config_arguments, add_input_arguments, cli_config,
-                     non_negative, positive, print_json, upstream_datasets)
+from ..commands import (cli_config, non_negative, positive, print_json, stage_command,
+                        upstream_datasets)
 from .stage import SWEEP_CHUNK, TRAJECTORY
 
 UPSTREAM = ("mesh_stiffness", "friction_table")
 
 
 def register(sub) -> None:
-    p = add_command(sub, "sweep", "integrate a bifurcation sweep (or one chunk of it), "
-                    "analyse it and write its bifurcation dataset")
-    add_config_arguments(p)
+    p = stage_command(sub, "sweep", "integrate a bifurcation sweep (or one chunk of it), "
+                      "analyse it and write its bifurcation dataset", inputs=UPSTREAM,
+                      out="output NetCDF file")
     p.add_argument("--sweep", required=True, help="sweep name (config key under 'sweeps')")
     p.add_argument("--chunk", type=non_negative, help="chunk index K (0-based); default: all")
     p.add_argument("--of", type=positive,
                    help="number of chunks N (default: the sweep's 'chunks')")
-    add_input_arguments(p, *UPSTREAM)
-    p.add_argument("--out", required=True, help="output NetCDF file")
     p.set_defaults(func=run_sweep)
 
-    p = add_command(sub, "point", "integrate one parameter point and print its summary")
-    add_config_arguments(p)
-    add_input_arguments(p, *UPSTREAM)
-    p.add_argument("--json", action="store_true", help="print JSON (the only format)")
+    p = stage_command(sub, "point", "integrate one parameter point and print its summary",
+                      inputs=UPSTREAM, json="print JSON (the only format)")
     p.set_defaults(func=run_point)
 
-    p = add_command(sub, "trajectory", TRAJECTORY.help)
-    add_config_arguments(p)
+    p = stage_command(sub, "trajectory", TRAJECTORY.help, inputs=UPSTREAM,
+                      out="output NetCDF file")
     p.add_argument("--case", required=True, help="case name (config key under 'cases')")
-    add_input_arguments(p, *UPSTREAM)
-    p.add_argument("--out", required=True, help="output NetCDF file")
     p.set_defaults(func=run_trajectory)
 
 
 def _inputs(args, config) -> dict:
     """The upstream datasets this config needs: from the command line, else computed."""
-    return upstream_datasets(SWEEP_CHUNK, config, {n: getattr(args, n) for n in UPSTREAM})
+    return upstream_datasets(SWEEP_CHUNK, config, vars(args))
 
 
 def _named(config, key: str, name: str, option: str) -> None:

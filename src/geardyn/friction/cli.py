@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import argparse
 
-from ..stage import (add_command, add_config_arguments, cli_config, positive, print_json)
+from ..commands import add_command, add_config_arguments, cli_config, positive, print_json
 from .stage import STAGE
 
 

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from ..stage import add_command, add_config_arguments, cli_config, print_json
+from ..commands import add_command, add_config_arguments, cli_config, print_json
 from .stage import STAGE
 
 
