@@ -10,6 +10,7 @@ from geardyn.config import load_config, schema_leaves
 from geardyn.dynamics.stage import SWEEP_CHUNK, TRAJECTORY
 
 PKG = Path(st.__file__).resolve().parent
+TEST_CONFIG = Path(__file__).resolve().parents[1] / "config" / "test.yaml"
 
 
 def _rel(files):
@@ -56,7 +57,8 @@ def test_every_declared_input_is_another_stage_output():
     stages = st.all_stages()
     outputs = {k for s in stages for k in s.outputs}
     # list inputs (all chunks of a sweep, every sweep) are named after the output they list
-    plural = {"chunks": "chunk", "indicators": "indicators", "bifurcation": "bifurcation"}
+    plural = {"chunks": "chunk", "indicators": "indicators", "bifurcation": "bifurcation",
+              "variant_sweeps": "variant_sweep"}
     ehl = load_config(None, ["friction.model=ehl", "dynamics.load_sharing=ltca"])
     sections = {leaf["key"].split(".")[0] for leaf in schema_leaves()}
     for s in stages:
@@ -93,3 +95,25 @@ def test_command_line_code_is_in_no_integration_digest():
         assert "stage.py" in files   # the contract itself is part of every stage
         assert not {"commands.py", "cli.py"} & files
         assert not any(f.endswith("/cli.py") for f in files)
+
+
+def test_output_names_are_unique_across_stages():
+    # common.smk maps each output name to one path: a name declared twice would hide one
+    names = [k for s in st.all_stages() for k in s.outputs]
+    assert len(names) == len(set(names))
+
+
+def test_a_variant_slice_holds_that_variant_and_the_study_sweeps_only():
+    from geardyn.dynamics.stage import MODEL_VARIANT
+    from geardyn.errors import ConfigError
+
+    config = load_config(TEST_CONFIG)
+    sliced = MODEL_VARIANT.config(config, variant="dynamic_sliding")
+    assert list(sliced["model_variants"]["variants"]) == ["dynamic_sliding"]
+    assert sorted(sliced["sweeps"]) == sorted(config["model_variants"]["sweeps"])
+    assert sliced["sweeps"]["fig09a"]["panel"] == "a"   # labels match the paper's statements
+    assert "cases" not in sliced and "figures" not in sliced
+    bad = load_config(TEST_CONFIG,
+                      ["model_variants.variants.bad=[friction.model=nonsense]"])
+    with pytest.raises(ConfigError, match="friction.model"):
+        MODEL_VARIANT.config(bad, variant="bad")

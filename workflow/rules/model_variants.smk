@@ -1,17 +1,24 @@
 # Model-variant study (docs/model.md#friction-models): the friction-sensitive sweeps of the
 # paper for every friction model of model_variants.variants, and their comparison with the
 # paper. Not in `all` (six variants x four sweeps); run `snakemake model_variants`.
-from geardyn.dynamics.parameters import model_config
-from geardyn.dynamics.variant_study import variant_config, variant_inputs
+# Params, inputs and code digests come from geardyn.dynamics.stage through common.smk.
 
 VARIANTS = config["model_variants"]["variants"]
+VARIANT_SWEEPS = config["model_variants"]["sweeps"]
 # The study repeats sweeps of the config; a config without them (a user's own study) has
 # no variant study, and asking for the target says which sweeps are missing.
-VARIANT_SWEEPS_MISSING = [s for s in config["model_variants"]["sweeps"] if s not in SWEEPS]
-# every variant's config is validated before any job runs (errors name the key)
+VARIANT_SWEEPS_MISSING = [s for s in VARIANT_SWEEPS if s not in SWEEPS]
+# every variant's config is validated before any job runs (a one-line error naming the key)
 for _v in VARIANTS if not VARIANT_SWEEPS_MISSING else ():
-    variant_config(config, _v)
-VARIANT_CODE = code_digest("geardyn.dynamics.variant_study")
+    try:
+        STAGES["model_variant"].config(config, variant=_v)
+    except ConfigError as _exc:
+        sys.exit(f"Error: model variant {_v}: {_exc}")
+
+
+def variant_sweep_files(variant):
+    return [stage_output("model_variant", "variant_sweep").format(variant=variant, sweep=s)
+            for s in VARIANT_SWEEPS]
 
 
 if not VARIANT_SWEEPS_MISSING:
@@ -20,17 +27,12 @@ if not VARIANT_SWEEPS_MISSING:
         message:
             "Model variant {wildcards.variant}: the study sweeps"
         input:
-            unpack(lambda wildcards: {n: f"{OUT}/{STAGE_OUTPUTS[n]}" for n in variant_inputs(config)}),
+            unpack(stage_inputs("model_variant")),
         output:
-            [f"{OUT}/model_variants/{{variant}}/{s}.nc" for s in config["model_variants"]["sweeps"]],
+            variant_sweep=variant_sweep_files("{variant}"),
         params:
-            model=model_config(config),
-            # only the study's sweeps (their labels match them to the paper's statements):
-            # editing another sweep does not rerun the variants
-            study={**section("analysis", "model_variants"),
-                   "sweeps": {s: section("sweeps")["sweeps"][s]
-                              for s in config["model_variants"]["sweeps"]}},
-            code=VARIANT_CODE,
+            config=stage_config("model_variant"),
+            code=stage_code("model_variant"),
         log:
             f"{OUT}/logs/model_variants/{{variant}}.log",
         benchmark:
@@ -47,16 +49,14 @@ if not VARIANT_SWEEPS_MISSING:
         message:
             "Model variants against the paper: table and figure"
         input:
-            [f"{OUT}/model_variants/{v}/{s}.nc" for v in VARIANTS
-             for s in config["model_variants"]["sweeps"]],
+            variant_sweeps=[f for v in VARIANTS for f in variant_sweep_files(v)],
         output:
-            table=f"{OUT}/tables/model_variants_vs_paper.csv",
-            pdf=f"{OUT}/figures/model_variants_chaos.pdf",
-            png=f"{OUT}/figures/model_variants_chaos.png",
+            variants_table=stage_output("model_variants_table", "variants_table"),
+            variants_pdf=stage_output("model_variants_table", "variants_pdf"),
+            variants_png=stage_output("model_variants_table", "variants_png"),
         params:
-            variants=list(VARIANTS),
-            figures=config["figures"],
-            code=code_digest("geardyn.dynamics.variant_study", "geardyn.plotting.model_variants"),
+            config=stage_config("model_variants_table"),
+            code=stage_code("model_variants_table"),
         log:
             log_path("model_variants"),
         threads: 1

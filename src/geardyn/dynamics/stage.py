@@ -1,8 +1,10 @@
-"""The dynamics stages: sweep chunks and case trajectories (docs/dynamics.md).
+"""The dynamics stages: sweep chunks, case trajectories (docs/dynamics.md) and the
+model-variant study (docs/model.md#friction-models).
 
-Both integrate the model of :mod:`.parameters` with the config slice of
+All integrate the model of :mod:`.parameters` with the config slice of
 :func:`.parameters.model_config`; the labels of a sweep or case (``figure``, ``panel``)
-are not part of it, so relabelling never reruns an integration.
+are not part of an integration's slice, so relabelling never reruns one (the variant
+study keeps them: they match its sweeps to the paper's statements).
 """
 
 from __future__ import annotations
@@ -25,6 +27,13 @@ def model_inputs(config: Mapping) -> tuple[str, ...]:
     """Upstream datasets an integration of this config reads."""
     return (("mesh_stiffness",) if needs_mesh_stiffness(config) else ()) + (
         ("friction_table",) if needs_friction_table(config) else ())
+
+
+def variant_inputs(config: Mapping) -> tuple[str, ...]:
+    """Upstream datasets a model-variant job reads: the stiffness stage's always (the
+    friction-dependent stiffness variant needs it), the friction table when the config's
+    friction model does."""
+    return ("mesh_stiffness",) + (("friction_table",) if needs_friction_table(config) else ())
 
 
 def sweep_config(config: Mapping, sweep: str) -> dict:
@@ -88,4 +97,90 @@ TRAJECTORY = Stage(
     outputs={"trajectory": Output("datasets/trajectory_{case}.nc", "Trajectory of case {case}")},
     run=run_trajectory, help="integrate one case and write its time history")
 
-STAGES = (SWEEP_CHUNK, TRAJECTORY)
+
+
+def variant_study_config(config: Mapping, variant: str) -> dict:
+    """Config of one variant's study: the model slice, ``analysis``, ``model_variants``
+    with only that variant and only the study's sweeps, labelled (editing another sweep
+    or variant reruns nothing).  Validated with the variant's overrides applied, so an
+    invalid override is a one-line error naming the key before any job runs."""
+    from ..config import subtree
+    from .variant_study import variant_config
+
+    study = subtree(config, "analysis", "model_variants", "sweeps")
+    names = study["model_variants"]["sweeps"]
+    out = {**model_config(config), **study,
+           "sweeps": {s: study["sweeps"][s] for s in names if s in study["sweeps"]}}
+    variant_config({**out, "sweeps": study["sweeps"]}, variant)   # raises on a bad one
+    out["model_variants"] = {**out["model_variants"],
+                             "variants": {variant: out["model_variants"]["variants"][variant]}}
+    return out
+
+
+def run_model_variant(config, inputs, outputs, *, variant, log=None, **_):
+    """The study sweeps of one variant, integrated and labelled, one dataset per sweep
+    (``outputs['variant_sweep']``: their paths in the order of ``model_variants.sweeps``)."""
+    from .simulate import solver_settings
+    from .variant_study import study_sweep, variant_config
+
+    study = variant_config(config, variant)
+    stiffness, friction = open_inputs(inputs, "mesh_stiffness", "friction_table")
+    paths = outputs.get("variant_sweep") or []
+    paths = [paths] if isinstance(paths, str) else list(paths)   # one sweep: one path
+    sweeps = []
+    for k, name in enumerate(study["model_variants"]["sweeps"]):
+        ds = study_sweep(study, name, mesh_stiffness=stiffness, friction_table=friction)
+        if log:
+            log.info("variant %s, sweep %s: %d values x %d directions, indicators agree on "
+                     "%.1f %%", variant, name, ds.sizes[ds.attrs["parameter"]],
+                     ds.sizes["direction"], 100 * float(ds["indicators_agree"].mean()))
+        if paths:
+            write_output(MODEL_VARIANT, "variant_sweep", ds, {"variant_sweep": paths[k]},
+                         config={**study, "model_variant": variant},
+                         solver=solver_settings(study), variant=variant, sweep=name)
+        sweeps.append(ds)
+    return {"variant_sweep": sweeps}
+
+
+def run_model_variants_table(config, inputs, outputs, *, log=None, **_):
+    """The variants against the paper: ``tables/model_variants_vs_paper.csv`` and the
+    chaos-window figure, from every variant's study sweeps (variant-major order)."""
+    from ..analysis.tables import write_csv
+    from ..plotting.model_variants import chaos_window_figure
+    from .variant_study import comparison
+
+    (datasets,) = open_inputs(inputs, "variant_sweeps")
+    datasets = datasets if isinstance(datasets, list) else [datasets]
+    variants = list(config["model_variants"]["variants"])
+    n = len(config["model_variants"]["sweeps"])
+    rows = [r for k, v in enumerate(variants) for r in comparison(v, datasets[k * n:(k + 1) * n])]
+    if outputs.get("variants_table"):
+        write_csv(rows, outputs["variants_table"])
+    figures = [outputs[k] for k in ("variants_pdf", "variants_png") if outputs.get(k)]
+    if figures:
+        chaos_window_figure(rows, variants, figures, config["figures"])
+    if log:
+        log.info("%d rows for %d variants", len(rows), len(variants))
+    return {"variants_table": rows}
+
+
+MODEL_VARIANT = Stage(
+    "model_variant", sections=SWEEP_CHUNK.sections + ("analysis", "model_variants"),
+    modules=("geardyn.dynamics.variant_study",),
+    inputs=variant_inputs,
+    select=lambda config, variant, **_: variant_study_config(config, variant),
+    outputs={"variant_sweep": Output("model_variants/{variant}/{sweep}.nc",
+                                     "Model variant {variant}: labelled sweep {sweep}")},
+    run=run_model_variant, help="integrate and label the study sweeps of one model variant")
+
+MODEL_VARIANTS_TABLE = Stage(
+    "model_variants_table", sections=("model_variants", "figures"),
+    modules=("geardyn.dynamics.variant_study", "geardyn.plotting.model_variants"),
+    inputs=lambda config: ("variant_sweeps",),
+    outputs={"variants_table": Output("tables/model_variants_vs_paper.csv"),
+             "variants_pdf": Output("figures/model_variants_chaos.pdf"),
+             "variants_png": Output("figures/model_variants_chaos.png")},
+    run=run_model_variants_table,
+    help="the model variants against the paper: table and chaos-window figure")
+
+STAGES = (SWEEP_CHUNK, TRAJECTORY, MODEL_VARIANT, MODEL_VARIANTS_TABLE)

@@ -35,15 +35,6 @@ QUANTITIES = {
 }
 
 
-def variant_inputs(config: Mapping) -> tuple[str, ...]:
-    """Upstream stage outputs a variant job reads: the stiffness stage always (the
-    friction-dependent stiffness variant needs it), the friction table when the config's
-    friction model does."""
-    from .parameters import needs_friction_table
-
-    return ("mesh_stiffness",) + (("friction_table",) if needs_friction_table(config) else ())
-
-
 def variant_config(config: Mapping, name: str) -> dict:
     """The study config of variant ``name``: its overrides applied, validated again (an
     invalid override is a one-line error naming the key); only the study's sweeps."""
