@@ -9,7 +9,7 @@ from geardyn.config import load_config
 
 @pytest.fixture
 def iso_set_config():
-    """Config builder of one ISO 6336-1 comparison set (docs/stiffness.md §7): face width
+    """Config builder of one ISO 6336-1 comparison set (docs/stiffness-checks.md#against-iso-6336-1): face width
     10 modules, load F_t/b = 200 N/mm (above ISO's low-load correction), 64 positions, no
     friction variants; ``stiffness`` keys (e.g. ``contact_model="weber"``) override the
     defaults (Palmov contact, Sainsot foundation)."""

@@ -1,5 +1,5 @@
 """The Sainsot, Velex & Duverger (2004) fillet-foundation term: its definitions checked
-against independent closed forms and an independent implementation (docs/stiffness.md §2)."""
+against independent closed forms and an independent implementation (docs/stiffness-checks.md#the-sainsot-foundation-term)."""
 
 import math
 

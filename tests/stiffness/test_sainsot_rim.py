@@ -1,5 +1,5 @@
 """stiffness.fillet_foundation = sainsot_rim: Sainsot's fillet-foundation compliance minus
-the closed-form torsional wind-up of the gear body (docs/stiffness.md §2, §7)."""
+the closed-form torsional wind-up of the gear body (docs/stiffness.md#fillet-foundation, docs/stiffness-checks.md)."""
 
 import json
 import math
@@ -76,7 +76,7 @@ def test_windup_torque_is_the_moment_about_the_axis(which):
 
 def test_windup_default_pinion_pitch_point():
     # μ = 0: E B/k_w = 2(1+ν)/(4π) r_b² (1/r_int² − 1/r_f²) = 1.81 of Sainsot's 5.07
-    # (docs/stiffness.md §2; 36 %).
+    # (docs/stiffness-checks.md#the-sainsot-foundation-term; 36 %).
     pair = _pair()
     t = pair.tooth("pinion")
     prof = ToothProfile.of(t)
@@ -118,7 +118,7 @@ def test_sainsot_rim_is_sainsot_minus_windup(which, overrides):
 def test_guard_compliance_not_positive():
     # A small bore (h_f = 17.5, far above Sainsot's fitted range) makes the annulus wind-up
     # exceed the fit: with μ = 0 this happens below bore ratio ≈ 0.12 (z = 12), 0.096
-    # (z = 17), 0.086 (z = 20), for 0.025-0.06 (z = 30); measured, docs/stiffness.md §2.
+    # (z = 17), 0.086 (z = 20), for 0.025-0.06 (z = 30); measured, docs/stiffness-checks.md#the-sainsot-foundation-term.
     cfg = ["gear.teeth_pinion=20", "gear.bore_ratio=0.05", "stiffness.positions=64",
            "stiffness.fillet_foundation=sainsot_rim"]
     with pytest.raises(ConfigError) as err:
@@ -147,7 +147,7 @@ def test_unknown_value_rejected():
                          youngs_modulus=2.06e11, poisson_ratio=0.3, fillet_foundation="rim")
 
 
-# docs/stiffness.md §7 table: (set, ratio palmov sainsot, ratio palmov sainsot_rim), measured
+# docs/stiffness-checks.md#against-iso-6336-1 table: (set, ratio palmov sainsot, ratio palmov sainsot_rim), measured
 ISO_SETS = [((17, 40, 0.001, 0.1, -0.1), 0.894, 1.088), ((20, 60, 0.002), 0.837, 1.016),
             ((30, 45, 0.003), 0.833, 1.014), ((25, 100, 0.005), 0.781, 0.944),
             ((40, 80, 0.008), 0.767, 0.930), ((60, 90, 0.004), 0.752, 0.913),

@@ -34,7 +34,7 @@ tooth thickness on the root circle, u_f the distance along the centre line from 
 root circle to the point where the line of the load crosses it (Sainsot 2004;
 :func:`load_line_arm`).  The fit describes a body clamped on its bore (a rigid shaft): its
 compliance grows with h_f and contains the body's torsional wind-up between bore and root
-circle, so a larger bore is stiffer (docs/stiffness.md §2).  With friction the resultant
+circle, so a larger bore is stiffer (docs/stiffness-checks.md#the-sainsot-foundation-term).  With friction the resultant
 F' = F sqrt(1 + μ²) acts at β' = atan2(F_a, F_b); the term is evaluated for that
 resultant and rescaled to the normal load: 1/k_f,μ = (1 + μ²) 1/k_f(β', u_f(β')).
 
@@ -56,11 +56,11 @@ eq. (8)).  As a compliance of the normal load (U = F²/(2k), like every term her
 
 i.e. the wind-up transforms with the resultant exactly as the Sainsot term does, and at
 μ = 0 it is E B/k_w = 2(1+ν)/(4π) r_b² (1/r_int² − 1/r_f²), ~35 % of Sainsot's term for
-the default bore (docs/stiffness.md §2).  Why it is an option and not the default: the
+the default bore (docs/stiffness-checks.md#the-sainsot-foundation-term).  Why it is an option and not the default: the
 dynamic model's bodies are rigid discs whose rotation is measured at the shaft and it
 has no separate body-torsion spring, so there the wind-up belongs in the mesh compliance
 (``sainsot``, default); ``sainsot_rim`` (teeth plus the adjacent rim) is what compares
-like-for-like with ISO 6336-1's c' for solid discs (docs/stiffness.md §7).
+like-for-like with ISO 6336-1's c' for solid discs (docs/stiffness-checks.md#against-iso-6336-1).
 
 All functions are vectorised over contact positions; inputs and outputs in SI.
 """
@@ -229,7 +229,7 @@ def load_line_arm(xc, hc, beta, root_radius):
     the geometrical parameters; Chaari et al. 2009 reproduce it).  Some implementations use
     the radial height x_c − r_f of the contact point instead (e.g. ROSS's GearElementTVMS);
     that drops the F sin β h_c part of the moment (it lowers K_m by 5 % for a 62/62,
-    m = 2 mm pair, docs/stiffness.md §2).
+    m = 2 mm pair, docs/stiffness-checks.md#the-sainsot-foundation-term).
     """
     return np.asarray(xc) - np.asarray(hc) * np.tan(beta) - root_radius
 
