@@ -1,4 +1,4 @@
-# The paper study at paper resolution (MODEL.md §7-§8): >= 1000 values per bifurcation
+# The paper study at paper resolution (docs/model.md#paper-results): >= 1000 values per bifurcation
 # panel and direction, 500 transient + 200 recorded mesh periods, 256 steps per period.
 # Every key, its unit and default: src/geardyn/schemas/*.schema.yaml and config/README.md.
 run: paper

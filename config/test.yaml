@@ -7,7 +7,7 @@ solver:
   transient_periods: 60
   recorded_periods: 24
 
-# Record extension of values whose indicators disagree (docs/analysis.md §4.3), kept short.
+# Record extension of values whose indicators disagree (docs/analysis.md#record-extension), kept short.
 analysis:
   extend_record: [120]
 

@@ -81,7 +81,7 @@ def test_periodic_sequence_with_noise_below_tolerance_stays_regular():
     # Period 4 plus noise of 1e-5 (below the strict tolerance 1e-3 x size = 4e-3): the strict
     # period test decides, no bands are reported, K stays that of a periodic orbit (0.0,
     # like the noiseless orbit). (A period 7 reads K = 0.71 at N = 200 with or without
-    # noise: the plain test's known limit for periods near n_cut = 20, docs §4.)
+    # noise: the plain test's known limit for periods near n_cut = 20, docs/analysis.md#the-01-test.)
     rng = np.random.default_rng(0)
     x = SKELETON[np.arange(N) % 4] + 1.0e-5 * rng.standard_normal(N)
     assert band_period(x) == 0

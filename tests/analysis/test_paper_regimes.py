@@ -73,4 +73,6 @@ def test_mixed_and_jumps():
 def test_paper_regimes_rows_name_the_source():
     rows = paper_regimes("fig11", "a")
     assert rows[0]["unit"] == "um" and rows[0]["high"] == 3.72      # paper: 1P [0, 3.72] µm
-    assert all("MODEL.md" in r["source"] for r in rows)
+    # the paper (its DOI) and where this project tabulates its statements
+    assert all("doi:10.1177/1687814020937500" in r["source"]
+               and "docs/model.md#paper-results" in r["source"] for r in rows)

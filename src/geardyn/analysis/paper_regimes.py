@@ -27,7 +27,7 @@ from .periodicity import MAX_PERIOD
 from .regimes import CHAOTIC, QUASI_PERIODIC, regime_intervals, runs
 
 SOURCE = ("Paper prose on Figs. 9, 11, 13 (doi:10.1177/1687814020937500), as tabulated in "
-          "MODEL.md §8 of the study brief")
+          "geardyn.analysis.paper_regimes (docs/model.md#paper-results)")
 
 CLASSES = {
     "P1": lambda c: c == 1,

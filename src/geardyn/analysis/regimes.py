@@ -1,4 +1,4 @@
-"""Regime labels per parameter value, regime intervals along a sweep (docs/model.md#analysis, §8).
+"""Regime labels per parameter value, regime intervals along a sweep (docs/model.md#analysis, docs/analysis.md).
 
 Codes (CF ``flag_values`` / ``flag_meanings`` of the ``regime`` variable):
 

@@ -183,7 +183,7 @@ def build_friction_table(config: Mapping, workers: int | None = None) -> xr.Data
 
     ds = ds.merge(_fig06_curves(config, gear, lub, e_red, settings))
     ds = ds.merge(_path_curves(config, gear, lub, ds))
-    ds.attrs["slide_roll_convention"] = "S_r = (u_s - u_p)/u_sp, u_sp = (u_s + u_p)/2 (MODEL section 2)"
+    ds.attrs["slide_roll_convention"] = "S_r = (u_s - u_p)/u_sp, u_sp = (u_s + u_p)/2 (docs/model.md#kinematics)"
     return ds
 
 

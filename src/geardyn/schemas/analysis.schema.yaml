@@ -14,4 +14,4 @@ properties:
     items: {type: integer, minimum: 30, maximum: 1000000}
     unit: "1"
     default: [2000, 10000]
-    description: "Record lengths (mesh periods), tried in order, for a value whose indicators disagree on the recorded periods: the value is continued from its final state and analysed again on the longer record (docs/analysis.md §4.3). Strictly increasing; [] never extends. Changing it reruns the chunk analyses, not the integrations."
+    description: "Record lengths (mesh periods), tried in order, for a value whose indicators disagree on the recorded periods: the value is continued from its final state and analysed again on the longer record (docs/analysis.md#record-extension). Strictly increasing; [] never extends. Changing it reruns the chunk analyses, not the integrations."

@@ -1,4 +1,4 @@
-description: Gear backlash (MODEL §5, §6).
+description: Gear backlash (docs/model.md#fractal-backlash, #dynamics).
 type: object
 additionalProperties: false
 properties:
@@ -11,7 +11,7 @@ properties:
   half_backlash: {type: number, minimum: 0, maximum: 1.0e-3, unit: m, default: 4.0e-5, description: Half backlash b_h (the paper's Fig. 9 uses 40 µm; Fig. 11 sweeps it).}
   fractal:
     description: >
-      Weierstrass–Mandelbrot backlash, paper eq. (6) and MODEL §5, over the mesh phase
+      Weierstrass–Mandelbrot backlash, paper eq. (6) and docs/model.md#fractal-backlash, over the mesh phase
       (docs/backlash.md). b_h(φ) = max(0, b_h0 + ℓ (G/ℓ)^(D−1) Σ_{n=n_low}^{n_high}
       cos(2π k_n φ / N) / γ^((2−D) n)), k_n = round(γ^n N), N = 1 (periodic) or the
       hunting period (hunting). Cross-key rules: geardyn.backlash.check_config.

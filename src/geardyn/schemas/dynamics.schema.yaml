@@ -1,4 +1,4 @@
-description: The 5-DOF dimensionless bending-torsional model (MODEL §6, eq. (32)-(37)).
+description: The 5-DOF dimensionless bending-torsional model (docs/model.md#dynamics, eq. (32)-(37)).
 type: object
 additionalProperties: false
 $defs:
@@ -28,7 +28,7 @@ properties:
     enum: [equivalent, translational]
     unit: "1"
     default: equivalent
-    description: Mass in C_m = 2 ζ sqrt(K_m m) - equivalent = m_e of the torsional coordinate (MODEL §6); translational = m_s m_p/(m_s + m_p), the paper's literal wording of eq. (5).
+    description: Mass in C_m = 2 ζ sqrt(K_m m) - equivalent = m_e of the torsional coordinate (docs/model.md#dynamics); translational = m_s m_p/(m_s + m_p), the paper's literal wording of eq. (5).
   mesh_stiffness:
     type: object
     additionalProperties: false
@@ -54,7 +54,7 @@ properties:
     items: {$ref: "#/$defs/harmonic"}
     unit: "1"
     default: [{amplitude: 8.0e-6, phase: 0.0}]
-    description: Static transmission error harmonics e_b cos(b Ω τ + φ_b), b = 1, 2, ... (eq. (2), (33)). Table 4 is lost - one harmonic of 8 µm, the smallest amplitude of a scan 5, 6, 8, 10 µm at which the full LTCA chain's speed sweep shows the 1P → chaos → 1P shape of the paper (docs/model.md; MODEL §6 started from 5 µm with a rectangular wave).
+    description: Static transmission error harmonics e_b cos(b Ω τ + φ_b), b = 1, 2, ... (eq. (2), (33)). Table 4 is lost - one harmonic of 8 µm, the smallest amplitude of a scan 5, 6, 8, 10 µm at which the full LTCA chain's speed sweep shows the 1P → chaos → 1P shape of the paper (docs/model.md#paper-results).
   supports:
     type: object
     additionalProperties: false

@@ -1,4 +1,4 @@
-description: Tooth friction (MODEL §4); the friction stage builds results/{run}/intermediate/friction_table.nc (geardyn.friction).
+description: Tooth friction (docs/model.md#friction); the friction stage builds results/{run}/intermediate/friction_table.nc (geardyn.friction).
 type: object
 additionalProperties: false
 properties:
@@ -7,7 +7,7 @@ properties:
     enum: [coulomb, ehl]
     unit: "1"
     default: coulomb
-    description: Friction law used by the dynamics. coulomb = μ0 with direction reversal at the pitch point, eq. (11)-(12) (the paper's sweeps); ehl = per speed Ω, μ_j(φ) interpolated from the friction table at each pair's slide-to-roll ratio, entrainment speed and nominal load (MODEL §4), with the same reversal; μ0 is then unused.
+    description: Friction law used by the dynamics. coulomb = μ0 with direction reversal at the pitch point, eq. (11)-(12) (the paper's sweeps); ehl = per speed Ω, μ_j(φ) interpolated from the friction table at each pair's slide-to-roll ratio, entrainment speed and nominal load (docs/model.md#friction), with the same reversal; μ0 is then unused.
   coefficient: {type: number, minimum: 0, maximum: 2, unit: "1", default: 0.05, description: Coulomb friction coefficient magnitude μ0 (swept in Fig. 13).}
   sliding:
     type: string

@@ -1,4 +1,4 @@
-description: Involute spur pair (MODEL §1). s = driving pinion, p = driven gear.
+description: Involute spur pair (docs/model.md#geometry). s = driving pinion, p = driven gear.
 type: object
 additionalProperties: false
 properties:

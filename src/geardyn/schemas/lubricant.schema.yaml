@@ -1,4 +1,4 @@
-description: Lubricant (Mobil DTE 24, ISO VG 32; typical values, MODEL §4 / Table 3 reconstruction). Rheology models in geardyn.friction.rheology.
+description: Lubricant (Mobil DTE 24, ISO VG 32; typical values, reconstruction of Table 3, docs/model.md#friction). Rheology models in geardyn.friction.rheology.
 type: object
 additionalProperties: false
 properties:
@@ -27,4 +27,4 @@ properties:
     default: dowson_higginson
     description: "Pressure-density law: Dowson-Higginson ρ/ρ0 = (5.9e8 + 1.34 p)/(5.9e8 + p) (paper eq. (19)) or incompressible (for the Moes-fit comparison)."
   thermal_conductivity: {type: number, exclusiveMinimum: 0, maximum: 10.0, unit: W m-1 K-1, default: 0.13, description: "Oil thermal conductivity k (typical mineral oil), used by the film-temperature correction of the Eyring traction."}
-  temperature_viscosity_coefficient: {type: number, minimum: 0, maximum: 0.2, unit: K-1, default: 0.0297, description: "Viscosity-temperature coefficient β of η ∝ exp(−β ΔT) in the traction's film-temperature correction; 0.0297 = ln(31.5/5.3)/60 K from the ISO VG 32 kinematic viscosities at 40 and 100 °C (MODEL §4). 0 = isothermal traction."}
+  temperature_viscosity_coefficient: {type: number, minimum: 0, maximum: 0.2, unit: K-1, default: 0.0297, description: "Viscosity-temperature coefficient β of η ∝ exp(−β ΔT) in the traction's film-temperature correction; 0.0297 = ln(31.5/5.3)/60 K from the ISO VG 32 kinematic viscosities at 40 and 100 °C (docs/friction.md#equations). 0 = isothermal traction."}

@@ -1,4 +1,4 @@
-description: Fixed-step RK4 kernel settings (MODEL §7).
+description: Fixed-step RK4 kernel settings (docs/model.md#dynamics).
 type: object
 additionalProperties: false
 properties:
