@@ -87,7 +87,8 @@ def comparison(variant: str, datasets: Sequence[xr.Dataset]) -> list[dict]:
     """Rows of ``tables/model_variants_vs_paper.csv`` for one variant's study sweeps."""
     rows = []
     for ds in datasets:
-        mu0 = json.loads(ds.attrs["dimensionless_groups_json"])["friction_coefficient"]
+        friction_coefficient = json.loads(ds.attrs["dimensionless_groups_json"])[
+            "friction_coefficient"]
         for r in paper_rows(ds):
             for quantity, (fig, regime, kind, bound) in QUANTITIES.items():
                 if r["figure"] != fig or r["regime"] != regime or r["kind"] != kind:
@@ -96,7 +97,8 @@ def comparison(variant: str, datasets: Sequence[xr.Dataset]) -> list[dict]:
                 ours = r[f"ours_{bound}"]
                 rows.append({
                     "variant": variant, "sweep": r["sweep"], "figure": fig,
-                    "panel": r["panel"], "friction_coefficient": mu0, "quantity": quantity,
+                    "panel": r["panel"], "friction_coefficient": friction_coefficient,
+                    "quantity": quantity,
                     "unit": r["unit"], "paper": paper, "ours": ours,
                     "error": (ours - paper) if ours != "" and paper != "" else "",
                     "ours_description": r["ours"]})

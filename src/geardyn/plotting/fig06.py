@@ -34,9 +34,9 @@ def plot_fig06(ds: xr.Dataset, figures_cfg: Mapping | None, paths: Iterable[str 
             bk = ds["fig06_mu_benedict_kelley"].sel(fig06_speed=u).values
             ok = np.isfinite(bk)
             ax.plot(sr[ok], bk[ok], color="tab:red", lw=1.0, ls="-.", label="Benedict–Kelley")
-            for j, mu0 in enumerate(ds["coulomb_coefficient"].values):
-                ax.axhline(mu0, color="0.45", lw=0.8, ls=[":", (0, (5, 2))][j % 2],
-                           label=rf"Coulomb $\mu_0$ = {mu0:g}")
+            for j, coefficient in enumerate(ds["coulomb_coefficient"].values):
+                ax.axhline(coefficient, color="0.45", lw=0.8, ls=[":", (0, (5, 2))][j % 2],
+                           label=rf"Coulomb $\mu_0$ = {coefficient:g}")
             ax.set_xlabel(r"slide-to-roll ratio $S_r$ (–)")
             ax.set_xlim(sr[0], sr[-1])
             ax.text(0.97, 0.04, rf"$u_{{sp}}$ = {u:g} m/s", transform=ax.transAxes,
