@@ -58,6 +58,8 @@ CASES = [
      ["--sweep", "nosuch", "allowed"]),
     (["trajectory", "--config", TEST_CONFIG, "--case", "nosuch", "--out", "{d}/o.nc"],
      ["--case", "nosuch", "allowed"]),
+    (["model-variant", "--config", TEST_CONFIG, "--variant", "nosuch", "--out", "{d}/v"],
+     ["--variant", "nosuch", "model_variants.variants", "allowed: current"]),
     ([*EHL, "--slide-roll", "-5"], ["--slide-roll", "-5", "-2 <= S_r <= 2"]),
     ([*EHL[:2], "-1", *EHL[3:]], ["load_per_width", "-1"]),
     (["describe-dataset", "{d}/missing.nc"], ["missing.nc", "no such file"]),
@@ -91,7 +93,7 @@ def test_output_into_a_closed_pipe_is_quiet(files):
 def test_help_describes_every_command():
     top = geardyn("--help").stdout
     assert "`" not in top
-    for command in ("config", "sweep", "point", "trajectory", "stiffness", "ehl",
+    for command in ("config", "sweep", "point", "trajectory", "model-variant", "stiffness", "ehl",
                     "friction-table", "backlash", "archive", "verify-archive",
                     "describe-dataset", "agreement", "validation", "ehl-verification"):
         res = geardyn(command, "--help")

@@ -117,7 +117,10 @@ def run_model_variant(args) -> int:
     from pathlib import Path
 
     config = cli_config(args)
-    _named(config["model_variants"], "variants", args.variant, "--variant")
+    variants = config["model_variants"]["variants"]
+    if args.variant not in variants:
+        raise ConfigError(f"--variant {args.variant!r}: not in 'model_variants.variants'; "
+                          f"allowed: {', '.join(variants) or 'none'}")
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     paths = [str(out / f"{s}.nc") for s in config["model_variants"]["sweeps"]]
