@@ -116,6 +116,7 @@ CROSS_KEY = [
     ("damping_stop_above_2", {f"{S}.parameter": "mesh_damping_ratio", f"{S}.start": 0.0,
                               f"{S}.stop": 3.0}, f"{S}.stop"),
     ("chunks_above_points", {f"{S}.chunks": 5}, f"{S}.chunks"),
+    ("chains_times_chunks_above_points", {f"{S}.chains": 3}, f"{S}.chains"),
     ("swept_also_set", {f"{S}.set": {"omega": 1.0}}, f"{S}.set.omega"),
     ("sweep_unknown_figure", {f"{S}.figure": "fig99"}, f"{S}.figure"),
     ("sweep_case_figure", {f"{S}.figure": "fig10"}, f"{S}.figure"),

@@ -259,6 +259,10 @@ def _sweep_problems(config: Mapping) -> list[str]:
         if sweep["chunks"] > sweep["points"]:
             problems.append(f"key '{key}.chunks': value {sweep['chunks']!r} must be <= "
                             f"'{key}.points' = {sweep['points']!r}")
+        elif sweep["chunks"] * sweep["chains"] > sweep["points"]:
+            problems.append(f"key '{key}.chains': value {sweep['chains']!r} times "
+                            f"'{key}.chunks' = {sweep['chunks']!r} must be <= "
+                            f"'{key}.points' = {sweep['points']!r} (every chain owns a value)")
         if sweep["parameter"] in sweep.get("set", {}):
             problems.append(f"key '{key}.set.{sweep['parameter']}': the swept parameter "
                             f"cannot also be set to a fixed value")

@@ -30,6 +30,35 @@ def test_chunk_plans_are_the_chain_indices_of_the_chunk():
         (d, *chain_indices(10, 20, 40, d, 3)) for d in ("up", "down")]
 
 
+def test_sub_chains_tile_the_chunk_each_with_its_warm_up():
+    sweep = {"points": 40, "chunks": 2, "chains": 3, "overlap": 2, "directions": ["up", "down"]}
+    i0, i1, directions, plans = chunk_plans(sweep, 1)
+    assert (i0, i1) == (20, 40) and len(plans) == 6
+    for d in directions:
+        mine = [p for p in plans if p.direction == d]
+        kept = sorted(i for p in mine for i in p.indices[p.warm_up:])
+        assert kept == list(range(20, 40))            # each value owned once per direction
+        assert [p.warm_up for p in mine] == ([2, 2, 2] if d == "up" else [2, 2, 0])
+    # only chunks x chains matters when it divides the points: the same chains
+    one = chunk_plans({**sweep, "chunks": 1, "chains": 4}, 0)[3]
+    four = [p for k in range(4) for p in chunk_plans({**sweep, "chunks": 4, "chains": 1}, k)[3]]
+    assert sorted(one) == sorted(four)
+    # never more chains than owned values (``geardyn sweep --of`` may shrink a chunk)
+    assert len(chunk_plans({**sweep, "chunks": 20}, 0)[3]) == 2 * 2   # 2 values per chunk
+
+
+def test_sub_chained_chunk_has_the_bits_of_the_chunked_sweep():
+    """1 chunk of 3 chains in one batch = 3 chunks of 1 chain each (the lanes are
+    independent, and skipping the tangent during warm-up leaves states and kept λ1 alone)."""
+    chained = _cfg(1, 2)
+    chained["sweeps"]["s"]["chains"] = 3
+    one = sweep_chunk(chained, "s", 0)
+    parts = assemble([sweep_chunk(_cfg(3, 2), "s", k) for k in range(3)])
+    for name in ("poincare", "final_state", "lle", "status", "x_sp_rms"):
+        np.testing.assert_array_equal(one[name].values, parts[name].values, err_msg=name)
+    assert np.isfinite(one["lle"].values).all()
+
+
 def test_chains_on_different_base_models_keep_their_bits_in_one_batch():
     """A chain's values do not depend on its batch mates (the SIMD lanes are independent),
     so chains of different fixed parameters can share a batch."""

@@ -4,17 +4,21 @@ A sweep walks ``points`` evenly spaced values of one scalar parameter in each re
 direction; the final state at one value seeds the next (continuation), so coexisting
 attractors and jumps show up as differences between the up and down branches.
 
-Chunks (one Snakemake job each) own contiguous index ranges.  Continuation crosses a
-chunk boundary through a warm-up overlap: the chain of chunk k in direction d starts
-``overlap`` values before its first owned value (in the walk direction) and integrates
-them, continuing as an unchunked sweep would, but keeps only its owned values.  An
-unchunked sweep and a chunked one agree wherever the attractor reached after ``overlap``
-continuation steps does not depend on the history before them (away from hysteresis
-loops longer than the overlap); the decomposition is fixed by the config, so the result
-is deterministic.
+Chunks (one Snakemake job each) own contiguous index ranges, and each chunk splits its
+range into ``chains`` contiguous sub-ranges per direction (continuation chains).
+Continuation crosses a chain boundary through a warm-up overlap: a chain in direction d
+starts ``overlap`` values before its first owned value (in the walk direction) and
+integrates them, continuing as an unchained sweep would, but keeps only its owned
+values.  An unchained sweep and a chained one agree wherever the attractor reached after
+``overlap`` continuation steps does not depend on the history before them (away from
+hysteresis loops longer than the overlap); the decomposition is fixed by the config, so
+the result is deterministic.  When ``chunks × chains`` divides ``points`` the chains are
+the same for any split of that product (1 chunk of 8 chains and 8 chunks of 1 chain give
+the same bits).
 
-All chains of a job (directions; in the benchmark, sub-ranges) are advanced in lockstep
-by the batched kernel: one batch entry per chain, never consecutive values of one chain.
+All chains of a job (directions × sub-chains) are advanced in lockstep by the batched
+kernel, one SIMD lane per chain (never consecutive values of one chain), so ``chains``
+sets how full the lanes are (16 lanes: 8 chains per direction for two directions).
 """
 
 from __future__ import annotations
@@ -70,21 +74,26 @@ def chunk_plans(sweep: Mapping, chunk: int, chunks: int | None = None):
     """The continuation chains of one chunk of a sweep.
 
     Returns ``(i0, i1, directions, plans)``: the owned index range, the directions walked
-    and the chains (:class:`ChainPlan`; each kept value is owned by exactly one chain per
-    direction).  The one definition of a chunk's chains, shared by sweeps and by anything
-    that must reproduce a sweep's values to the bit.
+    and the chains (:class:`ChainPlan`, per direction the ``chains`` sub-ranges of the
+    chunk in index order, at most one per owned value; each kept value is owned by exactly
+    one chain per direction).  The one definition of a chunk's chains, shared by sweeps
+    and by anything that must reproduce a sweep's values to the bit.
     """
     chunks = sweep["chunks"] if chunks is None else chunks
-    i0, i1 = chunk_range(sweep["points"], chunks, chunk)
+    points = sweep["points"]
+    i0, i1 = chunk_range(points, chunks, chunk)
     directions = [d for d in DIRECTIONS if d in sweep["directions"]]
-    plans = [ChainPlan(d, *chain_indices(i0, i1, sweep["points"], d, sweep["overlap"]))
-             for d in directions]
+    n_sub = min(int(sweep.get("chains", 1)), i1 - i0)
+    subs = [chunk_range(i1 - i0, n_sub, s) for s in range(n_sub)]
+    plans = [ChainPlan(d, *chain_indices(i0 + a, i0 + b, points, d, sweep["overlap"]))
+             for d in directions for a, b in subs]
     return i0, i1, directions, plans
 
 
 def run_chains(base: GearModel | Sequence[GearModel], parameter: str,
                chains: Sequence[Sequence[float]], solver: Mapping,
-               record_trajectory: bool = False, simd: bool | None = None):
+               record_trajectory: bool = False, simd: bool | None = None,
+               warm_up: Sequence[int] | None = None):
     """Advance several continuation chains in lockstep.
 
     ``chains[c]`` is the sequence of parameter values (SI units) chain c visits.  Chains
@@ -95,6 +104,10 @@ def run_chains(base: GearModel | Sequence[GearModel], parameter: str,
     Returns per chain a list of (poincare, stats, status, lle, final_state) per visited
     value (final_state: the state after the recorded periods, which seeds the next value).
     ``simd``: kernel path (:class:`Integrator`; default automatic, same bits).
+    ``warm_up``: per chain, the leading values whose results are not kept; while every
+    chain is in its warm-up (or padding) the tangent equations are skipped (their λ1 is
+    NaN).  The states do not depend on it (the kernel's state arithmetic is the same with
+    and without the tangent, and each value starts a fresh tangent vector).
     """
     bases = [base] * len(chains) if isinstance(base, GearModel) else list(base)
     if len(bases) != len(chains):
@@ -104,6 +117,9 @@ def run_chains(base: GearModel | Sequence[GearModel], parameter: str,
     length = max(len(c) for c in chains)
     padded = [[c[0]] * (length - len(c)) + list(c) for c in chains]
     pad = [length - len(c) for c in chains]
+    lyapunov = bool(solver.get("lyapunov", True))
+    # steps before the first kept value of any chain need no λ1
+    first_kept = min(p + w for p, w in zip(pad, warm_up or [0] * len(chains)))
     state = None
     out = [[] for _ in chains]
     log.info("%d values of %s in %d chain(s), %d + %d mesh periods each; the first value "
@@ -115,7 +131,7 @@ def run_chains(base: GearModel | Sequence[GearModel], parameter: str,
         if state is None:
             state = np.array([m.static_equilibrium() for m in models])
         res = integ.run(models, state, n_t, n_r, record_trajectory,
-                        lyapunov=bool(solver.get("lyapunov", True)))
+                        lyapunov=lyapunov and step >= first_kept)
         state = res.state
         elapsed = time.monotonic() - started
         if step == 0:
@@ -176,7 +192,8 @@ def sweep_chunk(config: Mapping, name: str, chunk: int, chunks: int | None = Non
     base = GearModel.from_config(config, mesh_stiffness, friction_table).with_scalars(
         sweep.get("set", {}))
     chains = [[values[i] for i in plan.indices] for plan in plans]
-    results = run_chains(base, sweep["parameter"], chains, config["solver"])
+    results = run_chains(base, sweep["parameter"], chains, config["solver"],
+                         warm_up=[plan.warm_up for plan in plans])
     n_rec = config["solver"]["recorded_periods"]
     n_own = i1 - i0
     poincare = np.full((len(directions), n_own, n_rec, 10), np.nan)

@@ -36,7 +36,8 @@ $defs:
         default: [up, down]
         description: Continuation directions (up = increasing parameter).
       chunks: {type: integer, minimum: 1, maximum: 10000, unit: "1", default: 1, description: Number of integration jobs; chunk k holds an integer index range of the values.}
-      overlap: {type: integer, minimum: 0, maximum: 1000, unit: "1", default: 10, description: "Warm-up values integrated (and discarded) before a chunk's first value, continuing from the previous values, so continuation crosses chunk boundaries."}
+      chains: {type: integer, minimum: 1, maximum: 1000, unit: "1", default: 1, description: "Continuation chains per direction in each chunk (contiguous sub-ranges, each with its own warm-up overlap), advanced together in the SIMD lanes of one job: 8 fill the 16 lanes for two directions. Changes the data where continuation history matters (longer than the overlap)."}
+      overlap: {type: integer, minimum: 0, maximum: 1000, unit: "1", default: 10, description: "Warm-up values integrated (and discarded) before a chain's first value, continuing from the previous values, so continuation crosses chunk boundaries."}
       set: {$ref: "#/$defs/scalars", default: {}}
       figure: {type: string, enum: [fig09, fig11, fig13], unit: "1", default: fig09, description: "The bifurcation figure this sweep belongs to (Fig. 9 speed, 11 backlash, 13 friction); panel letters are distinct within a figure."}
       panel: {type: string, pattern: "^[a-z]$", unit: "1", default: a, description: Panel letter within the figure.}
