@@ -27,6 +27,8 @@ standard deviation is below ``constant_tol`` times its scale is declared regular
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 import numpy as np
 
 C_RANGE = (np.pi / 5.0, 4.0 * np.pi / 5.0)
@@ -41,21 +43,49 @@ def frequencies(n_c: int = 100, seed: int = 0) -> np.ndarray:
     return np.sort(rng.uniform(C_RANGE[0], C_RANGE[1], size=n_c))
 
 
+@lru_cache(maxsize=4)
+def _phase_factors(n: int, c_bytes: bytes) -> np.ndarray:
+    """e^{i j c}, j = 1 … n, per row c: the same for every series of one length (cached;
+    the exponentials are a third of the test's cost on long records)."""
+    c = np.frombuffer(c_bytes)[:, None]
+    out = np.exp(1j * np.arange(1, n + 1) * c)
+    out.setflags(write=False)
+    return out
+
+
+@lru_cache(maxsize=4)
+def _oscillation(n_cut: int, c_bytes: bytes) -> np.ndarray:
+    """(1 − cos n c)/(1 − cos c), n = 1 … n_cut, per row c (GM09 eq. (2.5) without (Eφ)²)."""
+    c = np.frombuffer(c_bytes)[:, None]
+    lags = np.arange(1, n_cut + 1)
+    out = (1.0 - np.cos(lags[None, :] * c)) / (1.0 - np.cos(c))
+    out.setflags(write=False)
+    return out
+
+
+def _fft_size(m: int) -> int:
+    """Smallest 2^k or 3·2^k ≥ m (measured faster than other 5-smooth lengths here)."""
+    two = 1 << max(0, (m - 1).bit_length())
+    three = 3 << max(0, (-(-m // 3) - 1).bit_length())
+    return min(two, three)
+
+
 def _mean_square_displacement(z: np.ndarray, n_cut: int) -> np.ndarray:
     """M_c(n) = ⟨|z(j + n) − z(j)|²⟩_j, n = 1 … n_cut, for each row of z = p_c + i q_c.
 
     |z_{j+n} − z_j|² = |z_{j+n}|² + |z_j|² − 2 Re(z_{j+n} z̄_j): the two norm sums are
     cumulative sums and the cross term is the autocorrelation of z, computed by FFT (zero
-    padded, so not circular), O(N log N) per frequency instead of O(N n_cut).  Equal to
-    the direct average to round-off (tests/analysis/test_zero_one.py).
+    padded to ≥ N + n_cut, so lags ≤ n_cut do not wrap), O(N log N) per frequency instead
+    of O(N n_cut).  Equal to the direct average to round-off
+    (tests/analysis/test_zero_one.py).
     """
     import scipy.fft
 
     n = z.shape[1]
-    size = scipy.fft.next_fast_len(2 * n)
-    f = scipy.fft.fft(z, size, axis=1)
-    acf = scipy.fft.ifft(f * np.conj(f), axis=1)[:, 1:n_cut + 1].real   # Σ_j z_{j+n} z̄_j
-    a2 = np.abs(z) ** 2
+    f = scipy.fft.fft(z, _fft_size(n + n_cut + 1), axis=1)
+    power = f.real * f.real + f.imag * f.imag
+    acf = scipy.fft.ifft(power, axis=1)[:, 1:n_cut + 1].real   # Σ_j z_{j+n} z̄_j
+    a2 = z.real * z.real + z.imag * z.imag
     c2 = np.concatenate([np.zeros((z.shape[0], 1)), np.cumsum(a2, axis=1)], axis=1)
     lags = np.arange(1, n_cut + 1)
     head = c2[:, n - lags]                     # Σ_{j < N−n} |z_j|²
@@ -72,14 +102,11 @@ def k_statistics(series, c: np.ndarray, n_cut: int | None = None) -> np.ndarray:
     if n_cut < 3 or n_cut >= n:
         raise ValueError(f"n_cut must be in [3, N); got n_cut={n_cut} for N={n} points "
                          "(the 0-1 test needs N >= 30)")
-    j = np.arange(1, n + 1)
-    c = np.asarray(c, dtype=float)[:, None]
-    z = np.cumsum(phi * np.exp(1j * j * c), axis=1)     # p_c + i q_c, (n_c, N)
+    key = np.ascontiguousarray(c, dtype=float).tobytes()
+    z = np.cumsum(phi * _phase_factors(n, key), axis=1)     # p_c + i q_c, (n_c, N)
     msd = _mean_square_displacement(z, n_cut)
     lags = np.arange(1, n_cut + 1)
-    mean = phi.mean()
-    v_osc = mean**2 * (1.0 - np.cos(lags[None, :] * c)) / (1.0 - np.cos(c))
-    d = msd - v_osc
+    d = msd - phi.mean() ** 2 * _oscillation(n_cut, key)
     xi = lags - lags.mean()
     dd = d - d.mean(axis=1, keepdims=True)
     denom = np.sqrt(np.sum(xi * xi) * np.sum(dd * dd, axis=1))
