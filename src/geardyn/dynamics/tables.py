@@ -25,6 +25,7 @@ from .parameters import GearModel
 Q_STIFFNESS, Q_GAMMA, Q_FRICTION, Q_BACKLASH, Q_ERROR_ACCEL = range(5)
 N_QUANTITIES = 5
 _EDGE = 1e-12  # one-sided limits at breakpoints, in mesh periods
+_SPLINES: dict = {}  # segment splines by content (segment_interp)
 
 
 def step_grid(breakpoints: np.ndarray, steps_per_period: int) -> np.ndarray:
@@ -57,15 +58,23 @@ def segment_interp(model: GearModel, phi: np.ndarray, table, cache: dict | None 
     breakpoint: inside each contact segment a cubic spline through that segment's samples
     only (extrapolated to the segment ends), so the coefficients are smooth (C²) inside
     every kernel step and jumps at pair entry/exit stay sharp.  ``cache`` keeps the
-    splines between calls (the reference solver evaluates one phase at a time)."""
+    splines between calls (the reference solver evaluates one phase at a time); without
+    it they are kept by content (table and breakpoints), since every value of a sweep
+    interpolates the same stiffness and load-share tables (building the splines was ~75 %
+    of a table build)."""
     from scipy.interpolate import CubicSpline
 
-    splines = None if cache is None else cache.get(key)
+    table = np.asarray(table, float)
+    breakpoints = np.asarray(model.pair.breakpoint_phases(), float)
+    if cache is None:
+        cache, key = _SPLINES, (key, table.tobytes(), breakpoints.tobytes())
+        if len(cache) > 64:  # a study interpolates a handful of tables
+            cache.clear()
+    splines = cache.get(key)
     if splines is None:
-        table = np.asarray(table, float)
         n = table.size
         grid = np.arange(n) / n
-        edges = np.unique(np.concatenate([model.pair.breakpoint_phases(), [0.0, 1.0]]))
+        edges = np.unique(np.concatenate([breakpoints, [0.0, 1.0]]))
         splines = []
         for a, b in zip(edges[:-1], edges[1:]):
             sel = (grid >= a) & (grid < b)
@@ -79,8 +88,7 @@ def segment_interp(model: GearModel, phi: np.ndarray, table, cache: dict | None 
             else:
                 f = (lambda x, g=grid, t=table: np.interp(x, g, t, period=1.0))
             splines.append((a, b, f))
-        if cache is not None:
-            cache[key] = splines
+        cache[key] = splines
     out = np.empty_like(phi)
     for a, b, f in splines:
         inside = (phi >= a) & (phi < b)
