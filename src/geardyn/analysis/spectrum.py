@@ -18,7 +18,6 @@ bin the Hann window's scalloping loss lowers the peak bin to no less than 0.849 
 from __future__ import annotations
 
 import numpy as np
-from scipy import signal as sps
 
 # our names -> scipy.signal window names
 _WINDOWS = {"hann": "hann", "rectangular": "boxcar"}
@@ -52,6 +51,8 @@ def amplitude_spectrum(samples, samples_per_period: float, *, window_name: str =
         raise ValueError(f"samples_per_period must be positive; got {samples_per_period!r}")
     if window_name not in _WINDOWS:
         raise ValueError(f"window must be one of {tuple(_WINDOWS)}; got {window_name!r}")
+    from scipy import signal as sps  # here: its import is most of a sweep job's start-up
+
     freq, power = sps.periodogram(x, fs=samples_per_period, window=_WINDOWS[window_name],
                                   detrend="constant" if remove_mean else False,
                                   return_onesided=True, scaling="spectrum")
