@@ -45,3 +45,12 @@ cases:
 # The model-variant study (docs/model.md, friction models): 300 values per sweep and
 # direction, 300 transient + 100 recorded periods, one record extension to 1000 periods.
 model_variants: {points: 300}
+
+# The calibration (docs/calibration.md): a 32-point Sobol design on coarse sweeps (24
+# values, 120 + 50 periods), Nelder-Mead from the best point of each fit on 48 values
+# (10 evaluations); the declared space is the schema default (calibration.schema.yaml).
+calibration:
+  design_points: 32
+  coarse: {points: 24, chunks: 3, overlap: 3, transient_periods: 120, recorded_periods: 50}
+  fine: {points: 48, chunks: 3, overlap: 3, transient_periods: 150, recorded_periods: 60}
+  refine: {starts: 1, max_evaluations: 10, initial_step: 0.1}

@@ -57,3 +57,26 @@ friction:
 
 # The model-variant study (docs/model.md, friction models), tiny.
 model_variants: {points: 8, transient_periods: 60, recorded_periods: 24, extend_record: [120]}
+
+# The calibration (docs/calibration.md), tiny: three parameters, 6 design points, three sweeps.
+calibration:
+  design_points: 6
+  sweeps: [fig09a, fig09b, fig11a]
+  coarse: {points: 8, chunks: 2, overlap: 2, transient_periods: 40, recorded_periods: 24}
+  fine: {points: 10, chunks: 2, overlap: 2, transient_periods: 40, recorded_periods: 24}
+  fits: {fig09: [fig09], all: [fig09, fig11]}
+  refine: {starts: 1, max_evaluations: 3, initial_step: 0.2}
+  parameters:
+    transmission_error_1:
+      paths: [dynamics.transmission_error.0.amplitude]
+      low: 6.0e-6
+      high: 1.0e-5
+      source: "a narrow part of the paper config's range (the test keeps the calibration tiny)"
+    support_damping:
+      paths: [dynamics.supports.pinion.damping_ratio_y, dynamics.supports.gear.damping_ratio_y]
+      low: 0.03
+      high: 0.08
+      source: "a narrow part of the paper config's range"
+    mesh_damping_mass:
+      choices: {equivalent: [dynamics.mesh_damping_mass=equivalent], translational: [dynamics.mesh_damping_mass=translational]}
+      source: "the two readings of eq. (5)"

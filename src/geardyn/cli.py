@@ -16,7 +16,7 @@ from .stage import add_command, add_config_arguments, cli_config, print_json
 
 # The stage packages whose cli.py contributes commands, in the order of the help text.
 COMMAND_PACKAGES = ("dynamics", "analysis", "stiffness", "friction", "backlash", "archive",
-                    "continuation")
+                    "continuation", "calibration")
 
 
 class _Parser(argparse.ArgumentParser):

@@ -300,7 +300,7 @@ def stdout_closed_ok() -> None:
 
 # ---- every stage -------------------------------------------------------------------------
 STAGE_PACKAGES = ("stiffness", "friction", "backlash", "dynamics", "analysis", "archive",
-                  "continuation")
+                  "continuation", "calibration")
 """The stage packages; each ``geardyn.<name>.stage`` lists its stages in ``STAGES``."""
 
 

@@ -177,7 +177,16 @@ def sweep_chunk(config: Mapping, name: str, chunk: int, chunks: int | None = Non
         sweep.get("set", {}))
     chains = [[values[i] for i in plan.indices] for plan in plans]
     results = run_chains(base, sweep["parameter"], chains, config["solver"])
-    n_rec = config["solver"]["recorded_periods"]
+    return chunk_dataset(base, sweep, name, (i0, i1), directions, plans, results)
+
+
+def chunk_dataset(base: GearModel, sweep: Mapping, name: str, owned: tuple[int, int],
+                  directions: Sequence[str], plans: Sequence[ChainPlan], results) -> xr.Dataset:
+    """The dataset of the owned index range ``owned`` = (i0, i1) of a sweep from the
+    :func:`run_chains` results of its chains (``plans``, warm-up values dropped)."""
+    values = sweep_values(sweep)
+    i0, i1 = owned
+    n_rec = results[0][0][0].shape[0]
     n_own = i1 - i0
     poincare = np.full((len(directions), n_own, n_rec, 10), np.nan)
     stats = np.full((len(directions), n_own, kernel.N_STATS), np.nan)

@@ -28,3 +28,4 @@ properties:
   analysis: {$ref: analysis.schema.yaml, default: {}}
   figures: {$ref: figures.schema.yaml, default: {}}
   model_variants: {$ref: model_variants.schema.yaml, default: {}}
+  calibration: {$ref: calibration.schema.yaml, default: {}}

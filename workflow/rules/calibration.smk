@@ -1,0 +1,85 @@
+# The calibration of the lost parameters to the paper's regime boundaries
+# (docs/calibration.md). Not in `all`; run `snakemake calibration`. One job per design
+# point (cached, resumable, parallel), one refinement job (its evaluation cache sits in
+# calibration/cache/ beside its output, so a killed refinement resumes), one report job.
+from geardyn.calibration.space import check_space
+from geardyn.calibration.stage import point_name
+
+# every range end and choice is validated before any job runs (errors name the key)
+check_space(config)
+CALIBRATION_POINTS = [point_name(k) for k in range(config["calibration"]["design_points"])]
+CALIBRATION_DESIGN = [stage_output("calibration_point", "evaluation").format(point=p)
+                      for p in CALIBRATION_POINTS]
+
+
+rule calibration_point:
+    message:
+        "Calibration: design point {wildcards.point} on the coarse sweeps"
+    input:
+        unpack(stage_inputs("calibration_point")),
+    output:
+        evaluation=stage_output("calibration_point", "evaluation"),
+    params:
+        config=stage_config("calibration_point"),
+        code=stage_code("calibration_point"),
+    wildcard_constraints:
+        point=r"\d{4}",
+    log:
+        f"{OUT}/logs/calibration/point{{point}}.log",
+    benchmark:
+        f"{OUT}/benchmarks/calibration/point{{point}}.tsv"
+    threads: 1
+    resources:
+        mem_mb=1500,
+        runtime=30,
+    script:
+        "../scripts/calibration_point.py"
+
+
+rule calibration_refine:
+    message:
+        "Calibration: refinement of the best design points of every fit on the fine sweeps"
+    input:
+        unpack(stage_inputs("calibration_refine")),
+        design=CALIBRATION_DESIGN,
+    output:
+        refinement=stage_output("calibration_refine", "refinement"),
+    params:
+        config=stage_config("calibration_refine"),
+        code=stage_code("calibration_refine"),
+    log:
+        log_path("calibration_refine"),
+    benchmark:
+        bench_path("calibration_refine")
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=240,
+    script:
+        "../scripts/calibration_refine.py"
+
+
+rule calibration_report:
+    message:
+        "Calibration: tables, score landscape and the calibrated config"
+    input:
+        design=CALIBRATION_DESIGN,
+        refinement=stage_output("calibration_refine", "refinement"),
+    output:
+        **{k: stage_output("calibration", k) for k in STAGES["calibration"].outputs},
+    params:
+        config=stage_config("calibration"),
+        code=stage_code("calibration"),
+    log:
+        log_path("calibration"),
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    script:
+        "../scripts/calibration.py"
+
+
+rule calibration:
+    input:
+        rules.calibration_report.output,
