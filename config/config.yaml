@@ -66,3 +66,12 @@ maps:
     outer: {parameter: mesh_damping_ratio, start: 0.02, stop: 0.12, points: 100, blocks: 10}
     set: {omega: 2.4}
     extend_record: [1000]
+
+# The calibration (docs/calibration.md): a 32-point Sobol design on coarse sweeps (24
+# values, 120 + 50 periods), Nelder-Mead from the best point of each fit on 48 values
+# (10 evaluations); the declared space is the schema default (calibration.schema.yaml).
+calibration:
+  design_points: 32
+  coarse: {points: 24, chunks: 3, overlap: 3, transient_periods: 120, recorded_periods: 50}
+  fine: {points: 48, chunks: 3, overlap: 3, transient_periods: 150, recorded_periods: 60}
+  refine: {starts: 1, max_evaluations: 10, initial_step: 0.1}

@@ -30,7 +30,7 @@ def config():
 
 @pytest.fixture(scope="module")
 def upstream(config):
-    from geardyn.stage import upstream_datasets
+    from geardyn.commands import upstream_datasets
 
     return upstream_datasets(MAP_TILE, config, {})
 

@@ -194,7 +194,16 @@ def sweep_chunk(config: Mapping, name: str, chunk: int, chunks: int | None = Non
     chains = [[values[i] for i in plan.indices] for plan in plans]
     results = run_chains(base, sweep["parameter"], chains, config["solver"],
                          warm_up=[plan.warm_up for plan in plans])
-    arrays = fill_chunk(plans, results, directions, i0, i1, config["solver"]["recorded_periods"])
+    return chunk_dataset(base, sweep, name, (i0, i1), directions, plans, results)
+
+
+def chunk_dataset(base: GearModel, sweep: Mapping, name: str, owned: tuple[int, int],
+                  directions: Sequence[str], plans: Sequence[ChainPlan], results) -> xr.Dataset:
+    """The dataset of the owned index range ``owned`` = (i0, i1) of a sweep from the
+    :func:`run_chains` results of its chains (``plans``, warm-up values dropped)."""
+    values = sweep_values(sweep)
+    i0, i1 = owned
+    arrays = fill_chunk(plans, results, directions, i0, i1, results[0][0][0].shape[0])
     return _sweep_dataset(base, sweep, name, values[i0:i1], np.arange(i0, i1), directions,
                           *arrays)
 

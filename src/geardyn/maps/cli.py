@@ -4,8 +4,8 @@ through the stage entry points the workflow uses."""
 from __future__ import annotations
 
 from ..errors import ConfigError
-from ..stage import (add_command, add_config_arguments, add_input_arguments, cli_config,
-                     non_negative, upstream_datasets)
+from ..commands import (add_command, add_config_arguments, add_input_arguments, cli_config,
+                        non_negative, upstream_datasets)
 from .stage import ASSEMBLE_MAP, MAP_TILE
 
 UPSTREAM = ("mesh_stiffness", "friction_table")

@@ -19,7 +19,7 @@ import xarray as xr
 
 from ..analysis.record_extension import analyse_chunk
 from ..dynamics.parameters import GearModel
-from ..dynamics.sweep import _sweep_dataset, chunk_plans, fill_chunk, run_chains, sweep_values
+from ..dynamics.sweep import chunk_dataset, chunk_plans, run_chains, sweep_values
 from ..sweepable import PARAMETERS
 from .grid import block_range, outer_values, row_sweep
 
@@ -63,10 +63,8 @@ def map_tile(config: Mapping, name: str, block: int, chunk: int, mesh_stiffness=
     out = {k: [] for k in INDICATOR_VARIABLES + SWEEP_VARIABLES}
     attrs = {}
     for r, (cfg, base) in enumerate(zip(rows, bases)):
-        arrays = fill_chunk(plans, results[r * n:(r + 1) * n], directions, i0, i1,
-                            config["solver"]["recorded_periods"])
-        ds = _sweep_dataset(base, cfg["sweeps"][name], name, values[i0:i1],
-                            np.arange(i0, i1), directions, *arrays)
+        ds = chunk_dataset(base, cfg["sweeps"][name], name, (i0, i1), directions, plans,
+                           results[r * n:(r + 1) * n])
         ind = analyse_chunk(ds, cfg, mesh_stiffness, friction_table)
         for k in out:
             src = ind if k in INDICATOR_VARIABLES else ds
