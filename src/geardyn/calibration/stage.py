@@ -146,8 +146,8 @@ def run_report(config, inputs, outputs, *, log=None, **_):
     rows = calibration_rows(cfg, design_evals, refinement)
     sens = sensitivity_rows(cfg, design_evals)
     _, text = calibrated_config(cfg, refinement)
-    if outputs.get("table"):
-        write_csv(rows, outputs["table"])
+    if outputs.get("evaluations"):
+        write_csv(rows, outputs["evaluations"])
         write_csv(vs_paper_rows(cfg, refinement), outputs["vs_paper"])
         write_csv(sens, outputs["sensitivity"])
         Path(outputs["calibrated"]).write_text(text, encoding="utf-8")
@@ -178,7 +178,7 @@ CALIBRATION = Stage(
     "calibration", sections=(), modules=("geardyn.calibration.report",
                                          "geardyn.plotting.calibration"),
     select=lambda config, **_: _plain(config), run=run_report,
-    outputs={"table": Output("tables/calibration.csv"),
+    outputs={"evaluations": Output("tables/calibration.csv"),
              "vs_paper": Output("tables/calibration_vs_paper.csv"),
              "sensitivity": Output("tables/calibration_sensitivity.csv"),
              "calibrated": Output("calibration/calibrated.yaml"),
