@@ -16,6 +16,8 @@ rule regimes:
         code=stage_code("regimes"),
     log:
         log_path("regimes"),
+    benchmark:
+        bench_path("regimes")
     threads: 1
     resources:
         mem_mb=1000,

@@ -63,6 +63,8 @@ rule assemble_sweep:
         code=stage_code("assemble_sweep"),
     log:
         f"{OUT}/logs/assemble_{{sweep}}.log",
+    benchmark:
+        bench_path("assemble_{sweep}")
     threads: 1
     resources:
         mem_mb=1000,

@@ -94,7 +94,7 @@ def analyse_chunk(chunk: xr.Dataset, config: Mapping, mesh_stiffness=None,
     out = indicator_dataset(grid, ("direction", "value"), settings)
     out["record_periods"] = (("direction", "value"), used.reshape(shape), {
         "units": "1", "long_name": "mesh periods of the record the indicators were computed "
-        "on (the stored record, or an extension of it: docs/analysis.md section 4.3)"})
+        "on (the stored record, or an extension of it: docs/analysis.md#record-extension)"})
     out["lle"].attrs["long_name"] = ("largest Lyapunov exponent per mesh period of the coupled "
                                      "subsystem over record_periods")
     return out.assign_coords(direction=chunk["direction"], value=chunk["value"])

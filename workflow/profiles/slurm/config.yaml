@@ -11,7 +11,7 @@
 
 executor: slurm
 # SLURM jobs queued or running at once (with the groups below the paper config needs
-# 43 in all, so everything can queue at once).
+# 28 in all, so everything can queue at once).
 jobs: 100
 # Submissions per second: gentle on slurmctld.
 max-jobs-per-timespan: "10/1s"
@@ -44,18 +44,20 @@ default-resources:
   mem_mb: 1000
 
 # --- job sizing --------------------------------------------------------------------------
-# Measured (docs/slurm.md, "Sizing"): one paper-config chunk (125 values + 10 warm-up x 2
-# directions x 700 mesh periods x 256 steps) takes ~10 s on one core; a trajectory case
-# of the test config 2-4 s. Submitted one by one these would be 72 + 12 jobs of seconds, dominated by queue
-# wait and start-up. Grouping bundles them: 8 chunks (or all 12 cases, or all 9 assemblies)
-# form one SLURM job, run one after another on one CPU (`cores: 1` is the width of a group
-# job; it does not limit how many jobs are queued at once: that is `jobs`). The paper
-# config then submits 43 SLURM jobs: 9 chunk groups of ~1.5-2 min of integration each,
-# 18 groups of 4 chunk analyses (seconds for periodic chunks, up to ~2.5 min for chunks
-# whose records are extended, docs/analysis.md, "Record extension"), 1 trajectory group, 1 assembly group
-# and 14 single jobs (stages, figures, tables).
+# Measured (docs/slurm.md, "Sizing"): one paper-config chunk (2 directions x 4 chains of
+# 125 values + 10 warm-up, 8 SIMD lanes, x 700 mesh periods x 256 steps) takes ~10 s on one
+# core; a trajectory case of the test config 2-4 s. Submitted one by one these would be
+# 18 + 12 jobs of seconds, dominated by queue wait and start-up. Grouping bundles them: 6
+# chunks (or all 12 cases, or all 9 assemblies) form one SLURM job, run one after another
+# on one CPU (`cores: 1` is the width of a group job; it does not limit how many jobs are
+# queued at once: that is `jobs`). The paper config then submits 28 SLURM jobs: 3 chunk
+# groups of ~1 min of integration each, 9 groups of 2 chunk analyses (seconds
+# for periodic chunks, minutes for chunks whose records are extended, docs/analysis.md,
+# "Record extension"), 1 trajectory group, 1 assembly group and 14 single jobs (stages,
+# figures, tables).
 # Grouping changes where jobs run, never what they compute: the chunk decomposition is the
-# config's (`sweeps.<name>.chunks`), so results are identical with or without groups.
+# config's (`sweeps.<name>.chunks`, `chains`), so results are identical with or without
+# groups.
 cores: 1
 groups:
   sweep_chunk: sweep_chunks
@@ -63,8 +65,8 @@ groups:
   trajectory: trajectories
   assemble_sweep: assemblies
 group-components:
-  sweep_chunks: 8
-  chunk_analyses: 4
+  sweep_chunks: 6
+  chunk_analyses: 2
   trajectories: 12
   assemblies: 9
 
@@ -79,7 +81,7 @@ set-threads:
   friction_table: 2
 set-resources:
   sweep_chunk: {runtime: 5, mem_mb: 1000, cpus_per_task: 1}
-  analyse_chunk: {runtime: 30, mem_mb: 2000, cpus_per_task: 1}
+  analyse_chunk: {runtime: 60, mem_mb: 2000, cpus_per_task: 1}
   assemble_sweep: {runtime: 2, mem_mb: 1000, cpus_per_task: 1}
   trajectory: {runtime: 2, mem_mb: 1000, cpus_per_task: 1}
   mesh_stiffness: {runtime: 10, mem_mb: 1000, cpus_per_task: 1}

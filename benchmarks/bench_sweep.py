@@ -1,0 +1,145 @@
+"""A 1000-value Ω sweep through the job path: ``geardyn sweep`` in a fresh process.
+
+    python benchmarks/bench_sweep.py [--before OLD_SRC] [--repeat 2] [--points 1000]
+
+Sweep fig09b of config/config.yaml (Ω = 0.5 … 3.5, μ0 = 0.05), both directions, 500
+transient + 200 recorded mesh periods, 256 steps, λ1 on, record extension off
+(``analysis.extend_record=[]``), one thread, from process start to the written dataset
+(imports, numba cache load, tables, integration, indicators, assembly, NetCDF).  Wall
+and CPU (user + sys of the child) per run; the best of ``--repeat``.
+
+Rows: this tree with one chunk of ``chains`` = 8 sub-chains per direction (16 lanes);
+with ``--before``, the tree at OLD_SRC (e.g. ``git archive 5982f0b src | tar -x -C
+/tmp/prev``, then ``--before /tmp/prev/src``) with one chunk (2 chains: the two
+directions) and with 8 chunks of one chain (the same chains as this tree's run: the data
+must agree to the bit, which the script checks; the 0-1 test's K to 1e-6, since its
+FFT length changed).  The runs alternate (A B C A B C) so
+load changes on a shared machine hit them alike.  A first untimed run per tree warms
+its numba cache.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import resource
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+from harness import append_results  # noqa: E402
+
+REPO = Path(__file__).resolve().parents[1]
+SWEEP = "fig09b"
+
+
+def _mesh_stiffness(path: Path) -> None:
+    """The mesh stiffness dataset of the paper config (what the sweep job reads)."""
+    from geardyn.config import load_config
+    from geardyn.stiffness.stage import STAGE as MESH_STIFFNESS
+
+    config = load_config(REPO / "config" / "config.yaml")
+    MESH_STIFFNESS.run(MESH_STIFFNESS.config(config), {}, {"mesh_stiffness": str(path)})
+
+
+def _config(path: Path) -> None:
+    """config/config.yaml with sweep fig09b alone, without keys the previous tree lacks
+    (``chains``: each run sets its own decomposition)."""
+    import yaml
+
+    config = yaml.safe_load((REPO / "config" / "config.yaml").read_text())
+    config["sweeps"] = {SWEEP: {k: v for k, v in config["sweeps"][SWEEP].items()
+                                if k != "chains"}}
+    path.write_text(yaml.safe_dump(config))
+
+
+def _run(src: Path, out: Path, stiffness: Path, points: int, sets: list[str]) -> tuple[float, float]:
+    """(wall, CPU) seconds of one ``geardyn sweep`` process."""
+    env = {**os.environ, "PYTHONPATH": str(src), "NUMBA_NUM_THREADS": "1",
+           "OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1"}
+    args = [sys.executable, "-m", "geardyn.cli", "sweep", "--config",
+            str(out.parent / "config.yaml"), "--sweep", SWEEP,
+            "--set", f"sweeps.{SWEEP}.points={points}", "--set", "analysis.extend_record=[]",
+            "--mesh-stiffness", str(stiffness), "--out", str(out)]
+    for s in sets:
+        args += ["--set", s]
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    t0 = time.perf_counter()
+    subprocess.run(args, env=env, check=True, stdout=subprocess.DEVNULL, cwd=REPO)
+    wall = time.perf_counter() - t0
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    return wall, cpu
+
+
+ROUND_OFF = ("k01", "k01_plain")
+"""Variables that the 0-1 test's FFT length change moved by round-off: |ΔK| ≤ 1e-13 on
+non-periodic values, up to ~1e-8 on periodic ones, whose near-constant D_c(n) makes
+K_c a ratio of round-off (measured; the period test labels those)."""
+
+
+def _same_data(a: Path, b: Path) -> bool:
+    """Every variable equal to the bit, K of the 0-1 test to 1e-6."""
+    import xarray as xr
+
+    with xr.open_dataset(a) as x, xr.open_dataset(b) as y:
+        if set(x.data_vars) != set(y.data_vars):
+            return False
+        return all(np.allclose(x[v].values, y[v].values, rtol=0, atol=1e-6, equal_nan=True)
+                   if v in ROUND_OFF else
+                   np.array_equal(x[v].values, y[v].values, equal_nan=True)
+                   for v in x.data_vars)
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--before", type=Path, help="src/ of the previous implementation")
+    ap.add_argument("--repeat", type=int, default=2)
+    ap.add_argument("--points", type=int, default=1000)
+    args = ap.parse_args()
+    here = REPO / "src"
+    cases = [("this tree: 1 chunk x 8 chains (16 lanes)", here,
+              [f"sweeps.{SWEEP}.chunks=1", f"sweeps.{SWEEP}.chains=8"])]
+    if args.before:
+        cases += [("before: 1 chunk (2 chains)", args.before, [f"sweeps.{SWEEP}.chunks=1"]),
+                  ("before: 8 chunks of 1 chain (same chains as this tree)", args.before,
+                   [f"sweeps.{SWEEP}.chunks=8"])]
+    with tempfile.TemporaryDirectory() as tmp:
+        tmp = Path(tmp)
+        stiffness = tmp / "mesh_stiffness.nc"
+        _mesh_stiffness(stiffness)
+        _config(tmp / "config.yaml")
+        for src in {c[1] for c in cases}:   # warm each tree's numba cache (not timed)
+            _run(src, tmp / "warm.nc", stiffness, 20, [f"sweeps.{SWEEP}.chunks=1"])
+        times = {name: [] for name, _, _ in cases}
+        for _ in range(args.repeat):
+            for k, (name, src, sets) in enumerate(cases):
+                times[name].append(_run(src, tmp / f"out{k}.nc", stiffness, args.points, sets))
+        same = _same_data(tmp / "out0.nc", tmp / "out2.nc") if args.before else None
+    load = os.getloadavg()[0]
+    rows = []
+    print(f"{args.points}-value sweep {SWEEP}, 2 directions, 700 periods x 256 steps, λ1 on, "
+          f"no record extension, one thread; best of {args.repeat} (load {load:.1f})")
+    for name, _, _ in cases:
+        wall = min(t[0] for t in times[name])
+        cpu = min(t[1] for t in times[name])
+        rows.append({"case": name, "wall_s": wall, "cpu_s": cpu,
+                     "all_wall_s": [round(t[0], 2) for t in times[name]]})
+        print(f"  {name:55s} wall {wall:6.1f} s  CPU {cpu:6.1f} s  (runs: "
+              f"{', '.join(f'{t[0]:.1f}' for t in times[name])})")
+    if same is not None:
+        print(f"  data of this tree's run and the 8-chunk previous run identical (K to "
+              f"1e-6): {same}")
+    append_results("bench_sweep", rows, [("case", "case", "s"), ("wall_s", "wall (s)", ".1f"),
+                                         ("cpu_s", "CPU (s)", ".1f")],
+                   f"{args.points} values, load {load:.1f}", points=args.points,
+                   load_average=load, identical_to_before=same)
+    return 0 if same in (None, True) else 1
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
