@@ -1,4 +1,5 @@
-# The same study as config.yaml, tiny, for CI: 12 values per panel, 2 chunks, short records.
+# The same study as config.yaml, tiny, for CI: 12 values per panel, 2 chunks of 2 chains,
+# short records.
 # Every key, its unit and default: src/geardyn/schemas/*.schema.yaml and config/README.md.
 run: test
 
@@ -7,7 +8,8 @@ solver:
   transient_periods: 60
   recorded_periods: 24
 
-# Record extension of values whose indicators disagree (docs/analysis.md#record-extension), kept short.
+# Record extension of values whose indicators disagree (docs/analysis.md#record-extension),
+# kept short.
 analysis:
   extend_record: [120]
 
@@ -15,17 +17,18 @@ analysis:
 # Fig. 11: vs half backlash at Ω = 2.4. Fig. 13: vs μ0 at Ω = 2.4 for ζ = 0.05, 0.07, 0.09
 # (the paper does not state Fig. 13's backlash: the default 40 µm is used).
 sweeps:
-  fig09a: &speed {parameter: omega, start: 0.5, stop: 3.5, points: 12, chunks: 2, overlap: 2,
-                  directions: [up, down], set: {friction_coefficient: 0.0}, figure: fig09, panel: a}
+  fig09a: &speed {parameter: omega, start: 0.5, stop: 3.5, points: 12, chunks: 2, chains: 2,
+                  overlap: 2, directions: [up, down], set: {friction_coefficient: 0.0},
+                  figure: fig09, panel: a}
   fig09b: {<<: *speed, set: {friction_coefficient: 0.05}, panel: b}
   fig09c: {<<: *speed, set: {friction_coefficient: 0.09}, panel: c}
   fig11a: &backlash {parameter: half_backlash, start: 0.0, stop: 1.6e-5, points: 12, chunks: 2,
-                     overlap: 2, directions: [up, down],
+                     chains: 2, overlap: 2, directions: [up, down],
                      set: {omega: 2.4, friction_coefficient: 0.0}, figure: fig11, panel: a}
   fig11b: {<<: *backlash, set: {omega: 2.4, friction_coefficient: 0.05}, panel: b}
   fig11c: {<<: *backlash, set: {omega: 2.4, friction_coefficient: 0.09}, panel: c}
   fig13a: &friction {parameter: friction_coefficient, start: 0.0, stop: 1.0, points: 12,
-                     chunks: 2, overlap: 2, directions: [up, down],
+                     chunks: 2, chains: 2, overlap: 2, directions: [up, down],
                      set: {omega: 2.4, mesh_damping_ratio: 0.05}, figure: fig13, panel: a}
   fig13b: {<<: *friction, set: {omega: 2.4, mesh_damping_ratio: 0.07}, panel: b}
   fig13c: {<<: *friction, set: {omega: 2.4, mesh_damping_ratio: 0.09}, panel: c}
