@@ -6,11 +6,11 @@ $defs:
     type: object
     additionalProperties: false
     properties:
-      points: {type: integer, minimum: 4, maximum: 100000, unit: "1", default: 40, description: Values per calibration sweep and direction.}
+      points: {type: integer, minimum: 4, maximum: 100000, unit: "1", default: 40, description: "Values per calibration sweep and direction."}
       chunks: {type: integer, minimum: 1, maximum: 64, unit: "1", default: 2, description: "Sub-ranges per sweep and direction, each a continuation chain with a warm-up (more chains fill more SIMD lanes of one batch)."}
-      overlap: {type: integer, minimum: 0, maximum: 1000, unit: "1", default: 3, description: Warm-up values of a sub-range's chain (as sweeps.*.overlap).}
-      transient_periods: {type: integer, minimum: 0, maximum: 100000, unit: "1", default: 200, description: Transient mesh periods per value (replaces solver.transient_periods).}
-      recorded_periods: {type: integer, minimum: 16, maximum: 100000, unit: "1", default: 60, description: Recorded mesh periods per value (replaces solver.recorded_periods).}
+      overlap: {type: integer, minimum: 0, maximum: 1000, unit: "1", default: 3, description: "Warm-up values of a sub-range's chain (as sweeps.*.overlap)."}
+      transient_periods: {type: integer, minimum: 0, maximum: 100000, unit: "1", default: 200, description: "Transient mesh periods per value (replaces solver.transient_periods)."}
+      recorded_periods: {type: integer, minimum: 16, maximum: 100000, unit: "1", default: 60, description: "Recorded mesh periods per value (replaces solver.recorded_periods)."}
       extend_record:
         type: array
         items: {type: integer, minimum: 30, maximum: 1000000}
@@ -28,9 +28,9 @@ $defs:
         unit: "1"
         default: []
         description: "Config keys (dotted; an integer element indexes a list) all set to the parameter's value - a continuous parameter."
-      low: {type: number, unit: "as the keys", default: 0.0, description: Lower end of a continuous parameter's range (SI, as its keys).}
-      high: {type: number, unit: "as the keys", default: 1.0, description: Upper end of a continuous parameter's range (SI, as its keys).}
-      log: {type: boolean, unit: "1", default: false, description: Sample the range on a log scale.}
+      low: {type: number, minimum: -1.0e+12, maximum: 1.0e+12, unit: "as the keys", default: 0.0, description: "Lower end of a continuous parameter's range (SI, as its keys)."}
+      high: {type: number, minimum: -1.0e+12, maximum: 1.0e+12, unit: "as the keys", default: 1.0, description: "Upper end of a continuous parameter's range (SI, as its keys)."}
+      log: {type: boolean, unit: "1", default: false, description: "Sample the range on a log scale."}
       choices:
         type: object
         additionalProperties:
@@ -42,10 +42,10 @@ $defs:
         unit: "1"
         default: {}
         description: Choice name -> overrides - a categorical parameter (instead of paths).
-      source: {type: string, unit: "1", default: "", description: Why this range is physical (where it comes from).}
+      source: {type: string, unit: "1", default: "", description: "Why this range is physical (where it comes from)."}
 properties:
-  seed: {type: integer, minimum: 0, maximum: 4294967295, unit: "1", default: 0, description: Seed of the scrambled Sobol design (same seed, same design, same calibrated config).}
-  design_points: {type: integer, minimum: 1, maximum: 4096, unit: "1", default: 64, description: Points of the space-filling design (a power of 2 keeps the Sobol sequence balanced).}
+  seed: {type: integer, minimum: 0, maximum: 4294967295, unit: "1", default: 0, description: "Seed of the scrambled Sobol design (same seed, same design, same calibrated config)."}
+  design_points: {type: integer, minimum: 1, maximum: 4096, unit: "1", default: 64, description: "Points of the space-filling design (a power of 2 keeps the Sobol sequence balanced)."}
   sweeps:
     type: array
     items: {type: string}
@@ -53,17 +53,17 @@ properties:
     unit: "1"
     default: [fig09a, fig09b, fig09c, fig11a, fig11b, fig11c, fig13a, fig13b, fig13c]
     description: "Names of the `sweeps` every evaluation integrates (their range, directions, `set` and figure labels; resolution from coarse/fine)."
-  coarse: {$ref: "#/$defs/resolution", default: {}, description: Resolution of the design evaluations.}
+  coarse: {$ref: "#/$defs/resolution", default: {}, description: "Resolution of the design evaluations."}
   fine: {$ref: "#/$defs/resolution", default: {points: 80}, description: "Resolution of the refinement, the default model's evaluation and the calibrated points."}
   scales:
     type: object
     additionalProperties: false
     default: {}
     properties:
-      omega: {type: number, exclusiveMinimum: 0, unit: "1", default: 0.1, description: "Error scale of a boundary in Ω (1/30 of the paper's axis 0.5-3.5)."}
-      half_backlash: {type: number, exclusiveMinimum: 0, unit: m, default: 5.0e-7, description: "Error scale of a boundary in b_h (1/32 of the paper's axis 0-16 µm)."}
-      friction_coefficient: {type: number, exclusiveMinimum: 0, unit: "1", default: 0.033, description: "Error scale of a boundary in μ0 (1/30 of the paper's axis 0-1)."}
-  error_cap: {type: number, exclusiveMinimum: 0, unit: "1", default: 3.0, description: "A normalised error counts at most this much (squared loss clipped at error_cap^2), so a paper number no point reproduces, or two conflicting numbers, cannot dominate the score; a boundary we do not find counts error_cap."}
+      omega: {type: number, exclusiveMinimum: 0, maximum: 10, unit: "1", default: 0.1, description: "Error scale of a boundary in Ω (1/30 of the paper's axis 0.5-3.5)."}
+      half_backlash: {type: number, exclusiveMinimum: 0, maximum: 1.0e-3, unit: m, default: 5.0e-7, description: "Error scale of a boundary in b_h (1/32 of the paper's axis 0-16 µm)."}
+      friction_coefficient: {type: number, exclusiveMinimum: 0, maximum: 1, unit: "1", default: 0.033, description: "Error scale of a boundary in μ0 (1/30 of the paper's axis 0-1)."}
+  error_cap: {type: number, exclusiveMinimum: 0, maximum: 100, unit: "1", default: 3.0, description: "A normalised error counts at most this much (squared loss clipped at error_cap^2), so a paper number no point reproduces, or two conflicting numbers, cannot dominate the score; a boundary we do not find counts error_cap."}
   fits:
     type: object
     additionalProperties:
@@ -76,14 +76,14 @@ properties:
     unit: "1"
     default: {fig09: [fig09], all: [fig09, fig11, fig13]}
     description: Fit name -> figures it is scored on; each fit is refined separately.
-  calibrated_fit: {type: string, unit: "1", default: fig09, description: The fit written as the calibrated config (a name of `fits`).}
+  calibrated_fit: {type: string, unit: "1", default: fig09, description: "The fit written as the calibrated config (a name of `fits`)."}
   refine:
     type: object
     additionalProperties: false
     default: {}
     properties:
       starts: {type: integer, minimum: 0, maximum: 64, unit: "1", default: 2, description: "Best design points (per fit) refined on the fine sweeps; 0 = no refinement (the best design point, re-evaluated on the fine sweeps)."}
-      max_evaluations: {type: integer, minimum: 1, maximum: 10000, unit: "1", default: 20, description: Evaluations of one Nelder-Mead refinement (each cached on disk).}
+      max_evaluations: {type: integer, minimum: 1, maximum: 10000, unit: "1", default: 20, description: "Evaluations of one Nelder-Mead refinement (each cached on disk)."}
       initial_step: {type: number, exclusiveMinimum: 0, maximum: 1, unit: "1", default: 0.1, description: "Size of the initial Nelder-Mead simplex, as a fraction of each continuous parameter's range."}
   parameters:
     type: object
