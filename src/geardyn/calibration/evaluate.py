@@ -24,6 +24,9 @@ from ..dynamics.sweep import assemble, by_parameter, chunk_dataset, chunk_plans,
 from ..stage import upstream_datasets
 from .space import apply
 
+EVALUATION_SECTIONS = ("gear", "material", "operating", "lubricant", "friction", "stiffness",
+                       "backlash", "dynamics", "solver", "analysis")
+"""The sections an evaluation's integrations and labels depend on (with its sweeps)."""
 RESOLUTION_KEYS = ("points", "chunks", "overlap", "transient_periods", "recorded_periods",
                    "extend_record")
 ROW_KEYS = ("sweep", "figure", "panel", "parameter", "unit", "kind", "regime",
@@ -34,7 +37,7 @@ def evaluation_config(config: Mapping, overrides: Sequence[str], resolution: Map
     """The validated study config of one evaluation: the overrides applied, only the
     calibration sweeps at the given resolution, its solver periods and record extension."""
     cal = config["calibration"]
-    base = {k: v for k, v in config.items() if k not in ("calibration", "run")}
+    base = {k: config[k] for k in EVALUATION_SECTIONS if k in config}
     base["sweeps"] = {s: {**config["sweeps"][s], "points": resolution["points"],
                           "chunks": resolution["chunks"], "overlap": resolution["overlap"]}
                       for s in cal["sweeps"]}

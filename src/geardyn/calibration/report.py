@@ -27,17 +27,17 @@ def calibration_rows(config: Mapping, design_evals: Sequence[Mapping], refinemen
     (coarse) and every refinement evaluation (fine), with parameter values and scores."""
     params = parameters(config)
     default = refinement["default"]
-    rows = [{"stage": "default", "fit": "", "point": "", "key": default["key"],
+    rows = [{"stage": "default", "fit": "", "point": "",
              "points": default["resolution"]["points"], **fit_scores(default, config)}]
     units = design(config)
     for ev in design_evals:
-        rows.append({"stage": "design", "fit": "", "point": ev["point"], "key": ev["key"],
+        rows.append({"stage": "design", "fit": "", "point": ev["point"],
                      "points": ev["resolution"]["points"],
                      **_values(params, units[ev["point"]]), **fit_scores(ev, config)})
     for name, fit in refinement["fits"].items():
         for k, h in enumerate(fit["history"]):
             ev = refinement["evaluations"][h["key"]]
-            rows.append({"stage": "refine", "fit": name, "point": k, "key": h["key"],
+            rows.append({"stage": "refine", "fit": name, "point": k,
                          "points": ev["resolution"]["points"],
                          **_values(params, h["unit"]), **fit_scores(ev, config)})
     return rows

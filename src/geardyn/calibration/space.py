@@ -157,5 +157,6 @@ def check_space(config: Mapping) -> None:
             try:
                 apply(config, p.overrides(v))
             except ConfigError as exc:
+                why = " ".join(line.strip() for line in str(exc).splitlines())
                 raise ConfigError(f"key 'calibration.parameters.{p.name}': value {v!r} gives "
-                                  f"an invalid config ({exc})") from None
+                                  f"an invalid config ({why})") from None

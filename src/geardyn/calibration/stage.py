@@ -12,9 +12,7 @@ from typing import Mapping
 
 from ..stage import Output, Stage, open_inputs, write_output
 
-EVALUATION_SECTIONS = ("gear", "material", "operating", "lubricant", "friction", "stiffness",
-                       "backlash", "dynamics", "solver", "analysis")
-"""The sections an evaluation's integrations and labels depend on."""
+from .evaluate import EVALUATION_SECTIONS
 
 
 def _evaluation_slice(config: Mapping) -> dict:
@@ -128,7 +126,7 @@ def run_refine(config, inputs, outputs, *, log=None, cache_dir=None, **_):
     if log:
         log.info("refinement: %d evaluations computed, the others read from %s",
                  cache.computed, cache_dir)
-    return {"refinement": payload}
+    return {"refinement": payload, "refinement_computed": cache.computed}
 
 
 def run_report(config, inputs, outputs, *, log=None, **_):
