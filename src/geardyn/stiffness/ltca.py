@@ -90,12 +90,12 @@ class MeshPositions:
                    path=np.array([pair.path_coordinate(phase, k) for k in j]))
 
 
-def pair_compliance(pair: GearPair, pos: MeshPositions, *, friction: float = 0.0,
+def pair_compliance(pair: GearPair, pos: MeshPositions, *, friction_coefficient: float = 0.0,
                     width: float | None = None, fillet_foundation: bool | str = True,
                     nodes: int = 40) -> np.ndarray:
     """Linear (tooth) compliance q_j(φ) = 1/k_s + 1/k_p (m/N) of each pair, shape
     (pairs, phases), for a contact line of ``width`` (default the face width) and Coulomb
-    friction of magnitude ``friction`` with direction λ_j(φ) (eq. (10)); NaN out of
+    friction μ0 = ``friction_coefficient`` with direction λ_j(φ) (eq. (10)); NaN out of
     contact.  ``fillet_foundation``: a ``stiffness.fillet_foundation`` value (or bool),
     see :func:`.potential_energy.tooth_compliance`."""
     width = pair.face_width if width is None else width
@@ -107,7 +107,7 @@ def pair_compliance(pair: GearPair, pos: MeshPositions, *, friction: float = 0.0
         m = pos.in_contact[j]
         if not m.any():
             continue
-        mu = friction * pos.direction[j, m]
+        mu = friction_coefficient * pos.direction[j, m]   # signed, μ0 λ_j
         qs = tooth_compliance(pair.tooth("pinion"), pos.rho_pinion[j, m], friction=mu, **kw)
         qp = tooth_compliance(pair.tooth("gear"), pos.rho_gear[j, m], friction=mu, **kw)
         q[j, m] = qs["total"] + qp["total"]

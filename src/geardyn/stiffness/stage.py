@@ -72,8 +72,8 @@ def compute_mesh_stiffness(config: Mapping) -> xr.Dataset:
     out = {k: [] for k in ("k", "k_tan", "k_exact", "k_secant", "share", "te", "a", "b", "c",
                            "mean", "amp", "psi", "te_fit", "z_fit")}
     for mu in mus:
-        q = pair_compliance(pair, pos, friction=mu, width=width, fillet_foundation=fillet,
-                            nodes=int(st["quadrature_nodes"]))
+        q = pair_compliance(pair, pos, friction_coefficient=mu, width=width,
+                            fillet_foundation=fillet, nodes=int(st["quadrature_nodes"]))
         q_strip = np.repeat(q[:, None, :], slices, axis=1)
         op = solve_load_sharing(q_strip, gaps, law, load)
         z_fit = np.array([solve_load_sharing(q_strip, gaps, law, f).approach for f in fit_loads])
