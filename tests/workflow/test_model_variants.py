@@ -10,6 +10,7 @@ from __future__ import annotations
 import csv
 
 from geardyn.analysis import paper_regimes
+from geardyn.io import config_of, read_dataset
 
 
 def test_model_variants_target_writes_table_and_figure(workflow_repo, study, snakemake_run):
@@ -32,3 +33,11 @@ def test_model_variants_target_writes_table_and_figure(workflow_repo, study, sna
     assert {r["quantity"] for r in rows if r["figure"] == "fig11"} == {"p1_end"}
     for ext in ("pdf", "png"):
         assert (out / "figures" / f"model_variants_chaos.{ext}").stat().st_size > 10_000
+    # a variant's dataset carries the stage's title and, as provenance, that variant's
+    # slice only (editing another variant reruns nothing of it)
+    ds = read_dataset(out / "model_variants" / "dynamic_sliding" / "fig09b.nc")
+    assert ds.attrs["title"] == "Model variant dynamic_sliding: labelled sweep fig09b"
+    config = config_of(ds)
+    assert list(config["model_variants"]["variants"]) == ["dynamic_sliding"]
+    assert config["model_variant"] == "dynamic_sliding"
+    assert config["friction"]["sliding"] == "dynamic"   # the variant's override applied
