@@ -10,6 +10,7 @@ from geardyn.config import load_config, schema_leaves
 from geardyn.dynamics.stage import SWEEP_CHUNK, TRAJECTORY
 
 PKG = Path(st.__file__).resolve().parent
+TEST_CONFIG = Path(__file__).resolve().parents[1] / "config" / "test.yaml"
 
 
 def _rel(files):
@@ -57,7 +58,7 @@ def test_every_declared_input_is_another_stage_output():
     outputs = {k for s in stages for k in s.outputs}
     # list inputs (all chunks of a sweep, every sweep) are named after the output they list
     plural = {"chunks": "chunk", "indicators": "indicators", "bifurcation": "bifurcation",
-              "tiles": "tile"}
+              "variant_sweeps": "variant_sweep", "tiles": "tile"}
     ehl = load_config(None, ["friction.model=ehl", "dynamics.load_sharing=ltca"])
     sections = {leaf["key"].split(".")[0] for leaf in schema_leaves()}
     for s in stages:
@@ -84,3 +85,35 @@ def test_labels_are_not_part_of_an_integration_config():
     sliced = SWEEP_CHUNK.config(config, sweep="s")
     assert "panel" not in sliced["sweeps"]["s"] and "figure" not in sliced["sweeps"]["s"]
     assert sliced["sweeps"]["s"]["points"] == 4
+
+
+def test_command_line_code_is_in_no_integration_digest():
+    # the helpers of the stages' cli.py (argument parsing, the JSON printer) live in
+    # geardyn.commands: editing them must not rerun an integration
+    for stage in (SWEEP_CHUNK, TRAJECTORY):
+        files = _rel(st.import_closure(stage.modules))
+        assert "stage.py" in files   # the contract itself is part of every stage
+        assert not {"commands.py", "cli.py"} & files
+        assert not any(f.endswith("/cli.py") for f in files)
+
+
+def test_output_names_are_unique_across_stages():
+    # common.smk maps each output name to one path: a name declared twice would hide one
+    names = [k for s in st.all_stages() for k in s.outputs]
+    assert len(names) == len(set(names))
+
+
+def test_a_variant_slice_holds_that_variant_and_the_study_sweeps_only():
+    from geardyn.dynamics.stage import MODEL_VARIANT
+    from geardyn.errors import ConfigError
+
+    config = load_config(TEST_CONFIG)
+    sliced = MODEL_VARIANT.config(config, variant="dynamic_sliding")
+    assert list(sliced["model_variants"]["variants"]) == ["dynamic_sliding"]
+    assert sorted(sliced["sweeps"]) == sorted(config["model_variants"]["sweeps"])
+    assert sliced["sweeps"]["fig09a"]["panel"] == "a"   # labels match the paper's statements
+    assert "cases" not in sliced and "figures" not in sliced
+    bad = load_config(TEST_CONFIG,
+                      ["model_variants.variants.bad=[friction.model=nonsense]"])
+    with pytest.raises(ConfigError, match="friction.model"):
+        MODEL_VARIANT.config(bad, variant="bad")
