@@ -64,7 +64,7 @@ model_variants: {points: 8, transient_periods: 60, recorded_periods: 24, extend_
 # Two-parameter regime maps (docs/maps.md), tiny: 12 speeds x 4 friction coefficients.
 maps:
   speed_friction:
-    inner: {parameter: omega, start: 0.5, stop: 3.5, points: 12, chunks: 2, overlap: 2}
+    inner: {parameter: omega, start: 0.5, stop: 3.5, points: 12, chunks: 2, overlap: 2, chains: 2}
     outer: {parameter: friction_coefficient, start: 0.0, stop: 0.09, points: 4, blocks: 2}
     extend_record: [96]
 

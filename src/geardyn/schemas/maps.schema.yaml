@@ -21,6 +21,7 @@ additionalProperties:
         directions: {$ref: "sweeps.schema.yaml#/$defs/sweep/properties/directions"}
         chunks: {type: integer, minimum: 1, maximum: 10000, unit: "1", default: 1, description: "Index chunks of each row (the sweep's `chunks`); one job per (outer block, chunk)."}
         overlap: {$ref: "sweeps.schema.yaml#/$defs/sweep/properties/overlap"}
+        chains: {$ref: "sweeps.schema.yaml#/$defs/sweep/properties/chains"}
     outer:
       type: object
       additionalProperties: false
