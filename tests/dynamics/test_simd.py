@@ -82,3 +82,14 @@ def test_simd_divergence_equals_scalar(model):
     for lanes in (0, 4, 8):
         _assert_same(ref, _outputs(kernel.integrate_simd_block, y0, prep, True, True,
                                    0, len(ms), lanes))
+
+
+def test_cached_kernel_code_goes_stale_with_any_kernel_source():
+    # the drivers inline the right-hand side from other files; numba alone would keep
+    # their cached code after an edit of rhs.py
+    from geardyn.continuation import gear
+    from geardyn.dynamics import jit, variants
+
+    for fn in (kernel.integrate_simd_block, variants._step, gear.poincare_monodromy):
+        stamp = fn._cache._impl.locator.get_source_stamp()
+        assert stamp[1] == jit.sources_digest()

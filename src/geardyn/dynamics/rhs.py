@@ -10,15 +10,12 @@ from __future__ import annotations
 
 import numba as nb
 
+from .jit import _JIT
 from .tables import N_QUANTITIES, Q_BACKLASH, Q_ERROR_ACCEL, Q_FRICTION, Q_GAMMA, Q_STIFFNESS
 
 # parameter rows of ``par`` (GearModel.parameter_vector)
 (P_FM, P_2ZETA, P_RS, P_RP, P_KSY, P_CSY, P_BSY, P_KPY, P_CPY, P_BPY,
  P_KSX, P_CSX, P_BSX, P_KPX, P_CPX, P_BPX) = range(16)
-
-# Strict IEEE arithmetic (no fastmath): a trajectory's bits do not depend on its batch
-# position, batch size or thread count, so any decomposition of a sweep gives the same data.
-_JIT = dict(nogil=True, cache=True, error_model="numpy")
 
 
 @nb.njit(inline="always", **_JIT)
