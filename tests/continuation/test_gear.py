@@ -45,7 +45,12 @@ def test_monodromy_against_kernel_finite_differences(config, model, omega):
         eps = 1e-5
         fd = np.column_stack([(kernel_map(x + eps * e, n) - kernel_map(x - eps * e, n))
                               / (2 * eps) for e in np.eye(6)])
-        assert np.max(np.abs(mono - fd)) <= 1e-6 * np.max(np.abs(mono))
+        # measured 1.5e-6 (1 period), 8.0e-6 (2) at Ω = 1.0: the differences of the
+        # kernel's map also see its split points move with the state, which the tangent
+        # (the flow's derivative, tests/dynamics/test_kernel_physics.py) leaves out; a
+        # tangent taking the old side's slope at the start of a split piece was off 2.4e-3
+        err = np.max(np.abs(mono - fd)) / np.max(np.abs(mono))
+        assert err <= 3e-5
     y = np.zeros((1, 10))
     y[0, :6] = x
     stats = integ.run([m], y, 0, 1, prepared=prepared).stats[0]

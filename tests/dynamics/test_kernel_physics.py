@@ -1,7 +1,9 @@
 """Physics checks of the compiled kernel: equilibrium, linear closed form, friction-free
-X motion, accuracy and order against the DOP853 reference, divergence handling."""
+X motion, accuracy and order against the DOP853 reference, the tangent across split steps,
+divergence handling."""
 import math
 
+import numba as nb
 import numpy as np
 import pytest
 
@@ -9,6 +11,7 @@ from geardyn.dynamics import kernel
 from geardyn.dynamics.parameters import GearModel, SupportGroups
 from geardyn.dynamics.reference import ReferenceSolver
 from geardyn.dynamics.simulate import Integrator
+from geardyn.dynamics.tables import build_tables
 from dataclasses import replace
 
 SOLVER = {"steps_per_period": 256, "locate_crossings": True, "divergence_bound": 1.0e5,
@@ -123,3 +126,42 @@ def test_batched_equals_scalar(model):
         np.testing.assert_array_equal(one.poincare[0], batch.poincare[b])
     par = Integrator(dict(SOLVER, batch_threads=2)).run(ms, y0, 20, 5)
     np.testing.assert_array_equal(par.poincare, batch.poincare)
+
+
+@nb.njit
+def _period_with_tangent(x, v6, tab, h, par):
+    """One mesh period of the coupled state x (X_s, X_p at rest) and of a tangent vector,
+    by the kernel's own grid step (split at dead-zone crossings)."""
+    p = kernel._params(par, 0)
+    y = (x[0], x[1], x[2], x[3], x[4], x[5], 0.0, 0.0, 0.0, 0.0)
+    v = (v6[0], v6[1], v6[2], v6[3], v6[4], v6[5])
+    for i in range(h.shape[1]):
+        y, v = kernel._step(y, v, True, True, tab, i, h[0, i], p, 0)
+    return np.array(y[:6]), np.array(v)
+
+
+def test_tangent_across_split_steps_equals_flow_derivative(model):
+    """The kernel's tangent over a period with contact loss (steps split at every entry
+    into and exit from contact) = central differences of the DOP853 flow (rtol 1e-12)."""
+    m = model.with_scalar("omega", 1.0)
+    _, h, tab = build_tables(m, SOLVER["steps_per_period"])
+    tab, h, par = tab[None].copy(), h[None].copy(), m.parameter_vector()[None].copy()
+    x = m.static_equilibrium()[:6]
+    for _ in range(300):
+        x = _period_with_tangent(x, np.zeros(6), tab, h, par)[0]
+    mono = np.column_stack([_period_with_tangent(x, e, tab, h, par)[1] for e in np.eye(6)])
+    ref = ReferenceSolver(m, rtol=1e-12, atol=1e-12)
+
+    def flow(x):
+        return ref.poincare(np.concatenate([x, np.zeros(4)]), 1)[0, :6]
+
+    eps = 1e-3  # states are O(1-30); smaller steps drown in the reference's tolerance
+    fd = np.column_stack([(flow(x + eps * e) - flow(x - eps * e)) / (2 * eps)
+                          for e in np.eye(6)])
+    # measured 4.9e-6 (the differences' own error); the tangent taking the old side's
+    # slope at the start of a piece was off by 1.2e-3
+    assert np.max(np.abs(mono - fd)) <= 5e-5 * np.max(np.abs(fd))
+    y = np.zeros((1, 10))
+    y[0, :6] = x
+    stats = Integrator(SOLVER).run([m], y, 0, 1).stats[0]
+    assert stats[kernel.S_T_SEP] > 0.1 * stats[kernel.S_T_TOTAL]  # contact loss

@@ -8,13 +8,10 @@ float neutrally inside their clearances, start every period at rest at the centr
 their clearances; they only decide where a step is split at their dead-zone switches.
 
 The monodromy matrix comes from the kernel's tangent-linear equations: the compiled
-driver :func:`poincare_monodromy` advances the state with the kernel's RK4 step, split at
-dead-zone crossings exactly as the kernel does (``_regions_changed``, ``_first_crossing``,
-``_split_step``; bit-identical, so the map's fixed points are the brute-force sweep's
-period-1 points), and the six columns of the matrix with the kernel's ``_rk4_tangent``
-over n periods, without renormalisation.  Across the few steps that are split at a
-crossing the step's Jacobian is taken by central differences of the split step instead
-(docs/continuation.md, "Monodromy matrix" says why).
+driver :func:`poincare_monodromy` advances the state and each of the six columns of the
+matrix with the kernel's grid step ``_step`` (RK4, split at dead-zone crossings exactly as
+the kernel's time loop; bit-identical, so the map's fixed points are the brute-force
+sweep's period-1 points) over n periods, without renormalisation.
 """
 
 from __future__ import annotations
@@ -25,10 +22,9 @@ import numba as nb
 import numpy as np
 
 from ..dynamics import kernel
-from ..dynamics.kernel import (_first_crossing, _node, _params, _regions_changed, _rk4,
-                               _rk4_tangent, _split_step)
+from ..dynamics.kernel import _params, _step
 from ..dynamics.parameters import GearModel
-from ..dynamics.tables import build_tables
+from ..dynamics.tables import Q_BACKLASH, build_tables
 from ..errors import ConfigError
 from ..sweepable import PARAMETERS
 
@@ -37,32 +33,6 @@ N_COUPLED = 6  # X_sp, Y_s, Y_p and their velocities: the state indices 0..5
 # by contact loss (drive side), back-side contact and the four support-clearance impacts
 GRAZING_BOUNDARIES = ("drive_contact", "back_contact", "pinion_support_upper",
                       "pinion_support_lower", "gear_support_upper", "gear_support_lower")
-
-
-_FD_STEP = 1e-7  # relative central-difference step across a split kernel step
-
-
-@nb.njit(inline="always", **kernel._JIT)
-def _kernel_step(y, tab, i, hi, p, locate):
-    """One kernel step of the state alone (RK4, split at dead-zone crossings), as the
-    kernel's time loop takes it."""
-    q0, qm, q1 = _node(tab, i, 0, 0), _node(tab, i, 1, 0), _node(tab, i, 2, 0)
-    yn = _rk4(y, hi, q0, qm, q1, p)
-    if locate and _regions_changed(y, yn, q0[3], q1[3], p):
-        theta = _first_crossing(y, yn, q0, q1, hi, p)
-        if theta > 0.0:
-            yn, _ = _split_step(y, (0.0, 0.0, 0.0, 0.0, 0.0, 0.0), False, theta, tab, i, hi,
-                                p, 0)
-    return yn
-
-
-@nb.njit(inline="always", **kernel._JIT)
-def _shifted(y, k, d):
-    """The 10-tuple y with d added to entry k (k < 6)."""
-    return (y[0] + (d if k == 0 else 0.0), y[1] + (d if k == 1 else 0.0),
-            y[2] + (d if k == 2 else 0.0), y[3] + (d if k == 3 else 0.0),
-            y[4] + (d if k == 4 else 0.0), y[5] + (d if k == 5 else 0.0),
-            y[6], y[7], y[8], y[9])
 
 
 @nb.njit(**kernel._JIT)
@@ -124,7 +94,6 @@ def poincare_monodromy(x0, tab, h, par, n_periods, locate):
     p = _params(par, 0)
     y = (x0[0], x0[1], x0[2], x0[3], x0[4], x0[5], 0.0, 0.0, 0.0, 0.0)
     m = np.eye(N_COUPLED)
-    jac = np.empty((N_COUPLED, N_COUPLED))
     ext = np.empty((6, 2))
     ext[:, 0] = np.inf
     ext[:, 1] = -np.inf
@@ -132,31 +101,14 @@ def poincare_monodromy(x0, tab, h, par, n_periods, locate):
     for _ in range(n_periods):
         for i in range(n_steps):
             hi = h[0, i]
-            q0, qm, q1 = _node(tab, i, 0, 0), _node(tab, i, 1, 0), _node(tab, i, 2, 0)
-            yn = _rk4(y, hi, q0, qm, q1, p)
-            split = False
-            if locate and _regions_changed(y, yn, q0[3], q1[3], p):
-                theta = _first_crossing(y, yn, q0, q1, hi, p)
-                split = theta > 0.0
-            if split:
-                # the step's Jacobian by central differences of the kernel's split step:
-                # its tangent is evaluated with the slope of the side the located crossing
-                # lands on, which the root's error can leave on the old side
-                for c in range(N_COUPLED):
-                    d = _FD_STEP * (1.0 + abs(y[c]))
-                    yp = _kernel_step(_shifted(y, c, d), tab, i, hi, p, locate)
-                    ym = _kernel_step(_shifted(y, c, -d), tab, i, hi, p, locate)
-                    for k in range(N_COUPLED):
-                        jac[k, c] = (yp[k] - ym[k]) / (2.0 * d)
-                m = jac @ m
-                yn = _kernel_step(y, tab, i, hi, p, locate)
-            else:
-                for c in range(N_COUPLED):  # the kernel's tangent-linear RK4, per column
-                    v = (m[0, c], m[1, c], m[2, c], m[3, c], m[4, c], m[5, c])
-                    _, vn = _rk4_tangent(y, v, hi, q0, qm, q1, p)
-                    for k in range(N_COUPLED):
-                        m[k, c] = vn[k]
-            _update_extremes(ext, y, yn, q0[3], q1[3], hi, p)
+            yn = y
+            for c in range(N_COUPLED):  # the kernel's grid step with its tangent, per column
+                v = (m[0, c], m[1, c], m[2, c], m[3, c], m[4, c], m[5, c])
+                yn, vn = _step(y, v, True, locate, tab, i, hi, p, 0)
+                for k in range(N_COUPLED):
+                    m[k, c] = vn[k]
+            _update_extremes(ext, y, yn, tab[0, i, 0, Q_BACKLASH], tab[0, i, 2, Q_BACKLASH],
+                             hi, p)
             y = yn
     x = np.empty(N_COUPLED)
     for k in range(N_COUPLED):

@@ -100,7 +100,8 @@ def _regions_changed(ya, yb, bh_a, bh_b, p):
 def _split_step(y, v, tangent, theta, tab, i, h, p, b):
     """Redo step i in pieces: first to the crossing at fraction ``theta`` (found on the
     full step), then on, splitting at each further crossing (at most _MAX_SPLITS).
-    The tangent vector ``v`` (if ``tangent``) follows the same pieces."""
+    The tangent vector ``v`` (if ``tangent``) follows the same pieces, each with the
+    dead-zone slopes of its interior (``_rk4_tangent(..., piece=True)``)."""
     s0 = 0.0
     yt, vt = y, v
     for _ in range(_MAX_SPLITS):
@@ -108,7 +109,7 @@ def _split_step(y, v, tangent, theta, tab, i, h, p, b):
         hq = (s1 - s0) * h
         qa, qm, qb = _quad(tab, i, b, s0), _quad(tab, i, b, 0.5 * (s0 + s1)), _quad(tab, i, b, s1)
         if tangent:
-            y, v = _rk4_tangent(y, v, hq, qa, qm, qb, p)
+            y, v = _rk4_tangent(y, v, hq, qa, qm, qb, p, True)
         else:
             y = _rk4(y, hq, qa, qm, qb, p)
         s0 = s1
@@ -117,7 +118,7 @@ def _split_step(y, v, tangent, theta, tab, i, h, p, b):
         q1 = _node(tab, i, 2, b)
         rem = (1.0 - s0) * h
         if tangent:
-            yt, vt = _rk4_tangent(y, v, rem, qa, qm, q1, p)
+            yt, vt = _rk4_tangent(y, v, rem, qa, qm, q1, p, True)
         else:
             yt, vt = _rk4(y, rem, qa, qm, q1, p), v
         theta = _first_crossing(y, yt, qa, q1, rem, p)

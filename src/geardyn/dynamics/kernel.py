@@ -23,7 +23,8 @@ import the kernel from here.
 
 from __future__ import annotations
 
-from .crossing import _MAX_SPLITS, _first_crossing, _hermite_root, _regions_changed, _split_step
+from .crossing import (_MAX_SPLITS, _first_crossing, _hermite_root, _regions_changed,
+                       _split_step, _step)
 from .rhs import (_JIT, P_2ZETA, P_BPX, P_BPY, P_BSX, P_BSY, P_CPX, P_CPY, P_CSX, P_CSY,
                   P_FM, P_KPX, P_KPY, P_KSX, P_KSY, P_RP, P_RS, _axpy6, _axpy10, _deriv,
                   _force, _jv, _node, _params, _quad, _rk4, _rk4_sum, _rk4_tangent, dead_zone)
@@ -44,5 +45,5 @@ __all__ = [
     # the building blocks the friction-model kernel and the continuation map reuse
     "_JIT", "_MAX_SPLITS", "_axpy6", "_axpy10", "_deriv", "_divergence", "_first_crossing",
     "_force", "_freeze", "_hermite_root", "_jv", "_node", "_params",
-    "_quad", "_regions_changed", "_rk4", "_rk4_sum", "_rk4_tangent", "_split_step",
+    "_quad", "_regions_changed", "_rk4", "_rk4_sum", "_rk4_tangent", "_split_step", "_step",
 ]

@@ -71,19 +71,24 @@ def _rk4(y, h, q0, qm, q1, p):
 
 
 @nb.njit(inline="always", **_JIT)
-def _jv(y0, y2, y4, v0, v1, v2, v3, v4, v5, k, gam, bh, p):
-    """Tangent-linear eq. (37) of the coupled δ-subsystem (X_sp, Y_s, Y_p): J(y)·v.
-
-    The dead-zone slopes are 0 inside and 1 outside; the force is continuous across the
-    switch and the friction reversal is time-scheduled, so no saltation term arises."""
+def _slopes(y0, y2, y4, bh, p):
+    """Slopes (0 inside, 1 outside) of the coupled dead zones δ, Y_s, Y_p at a state."""
     delta = y0 + y2 - y4
-    slope = 1.0 if abs(delta) > bh else 0.0
-    df = k * slope * (v0 + v2 - v4) + p[P_2ZETA] * (v1 + v3 - v5)
-    ss = 1.0 if abs(y2) > p[P_BSY] else 0.0
-    sp = 1.0 if abs(y4) > p[P_BPY] else 0.0
+    return (1.0 if abs(delta) > bh else 0.0, 1.0 if abs(y2) > p[P_BSY] else 0.0,
+            1.0 if abs(y4) > p[P_BPY] else 0.0)
+
+
+@nb.njit(inline="always", **_JIT)
+def _jv(v0, v1, v2, v3, v4, v5, k, gam, sl, p):
+    """Tangent-linear eq. (37) of the coupled δ-subsystem (X_sp, Y_s, Y_p): J·v, with the
+    dead-zone slopes ``sl`` of :func:`_slopes`.
+
+    The force is continuous across the switches and the friction reversal is
+    time-scheduled, so no saltation term arises."""
+    df = k * sl[0] * (v0 + v2 - v4) + p[P_2ZETA] * (v1 + v3 - v5)
     return (v1, -(1.0 + gam) * df,
-            v3, -p[P_CSY] * v3 - p[P_KSY] * ss * v2 - p[P_RS] * df,
-            v5, -p[P_CPY] * v5 - p[P_KPY] * sp * v4 + p[P_RP] * df)
+            v3, -p[P_CSY] * v3 - p[P_KSY] * sl[1] * v2 - p[P_RS] * df,
+            v5, -p[P_CPY] * v5 - p[P_KPY] * sl[2] * v4 + p[P_RP] * df)
 
 
 @nb.njit(inline="always", **_JIT)
@@ -100,30 +105,43 @@ def _axpy10(y, c, k):
 
 
 @nb.njit(inline="always", **_JIT)
-def _rk4_tangent(y, v, h, q0, qm, q1, p):
+def _tangent_stage(y, v, q, sl, piece, p):
+    """(J·v at state y, the slopes taken there unless ``piece``, then ``sl``)."""
+    if not piece:
+        sl = _slopes(y[0], y[2], y[4], q[3], p)
+    return _jv(v[0], v[1], v[2], v[3], v[4], v[5], q[0], q[1], sl, p)
+
+
+@nb.njit(inline="always", **_JIT)
+def _rk4_tangent(y, v, h, q0, qm, q1, p, piece=False):
     """One RK4 step of the state y and, along the same stages, of the tangent vector v.
 
     The state part is the same arithmetic as :func:`_rk4` (bit for bit), so the state
-    derivatives are evaluated once for both."""
+    derivatives are evaluated once for both.  The tangent's dead-zone slopes are those of
+    each stage's state; with ``piece`` (a piece of a step split at dead-zone crossings,
+    no switch inside it) those of the piece's midpoint stage for all four stages: its
+    ends lie on a boundary, on either side by the crossing's location error, and the
+    slope of the wrong side there would cost O(h) in the tangent."""
     c = 0.5 * h
     k1y = _deriv(y[0], y[1], y[2], y[3], y[4], y[5], y[6], y[7], y[8], y[9],
                  q0[0], q0[1], q0[2], q0[3], q0[4], p)
-    k1 = _jv(y[0], y[2], y[4], v[0], v[1], v[2], v[3], v[4], v[5], q0[0], q0[1], q0[3], p)
     y2 = _axpy10(y, c, k1y)
+    sl = _slopes(y2[0], y2[2], y2[4], qm[3], p)
+    k1 = _tangent_stage(y, v, q0, sl, piece, p)
     v2 = _axpy6(v, c, k1)
     k2y = _deriv(y2[0], y2[1], y2[2], y2[3], y2[4], y2[5], y2[6], y2[7], y2[8], y2[9],
                  qm[0], qm[1], qm[2], qm[3], qm[4], p)
-    k2 = _jv(y2[0], y2[2], y2[4], v2[0], v2[1], v2[2], v2[3], v2[4], v2[5], qm[0], qm[1], qm[3], p)
+    k2 = _tangent_stage(y2, v2, qm, sl, piece, p)
     y3 = _axpy10(y, c, k2y)
     v3 = _axpy6(v, c, k2)
     k3y = _deriv(y3[0], y3[1], y3[2], y3[3], y3[4], y3[5], y3[6], y3[7], y3[8], y3[9],
                  qm[0], qm[1], qm[2], qm[3], qm[4], p)
-    k3 = _jv(y3[0], y3[2], y3[4], v3[0], v3[1], v3[2], v3[3], v3[4], v3[5], qm[0], qm[1], qm[3], p)
+    k3 = _tangent_stage(y3, v3, qm, sl, piece, p)
     y4 = _axpy10(y, h, k3y)
     v4 = _axpy6(v, h, k3)
     k4y = _deriv(y4[0], y4[1], y4[2], y4[3], y4[4], y4[5], y4[6], y4[7], y4[8], y4[9],
                  q1[0], q1[1], q1[2], q1[3], q1[4], p)
-    k4 = _jv(y4[0], y4[2], y4[4], v4[0], v4[1], v4[2], v4[3], v4[4], v4[5], q1[0], q1[1], q1[3], p)
+    k4 = _tangent_stage(y4, v4, q1, sl, piece, p)
     w = h / 6.0
     yn = _rk4_sum(y, w, k1y, k2y, k3y, k4y)
     vn = (v[0] + w * (k1[0] + 2.0 * (k2[0] + k3[0]) + k4[0]),

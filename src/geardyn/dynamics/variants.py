@@ -110,11 +110,13 @@ def _support_jv(yy, yx, vy, vyv, vx, vxv, p, k_u, c_u, b_u, k_w, c_w, b_w):
 
 
 @nb.njit(inline="always", **_JIT)
-def _jv(y, v, row, s, p):
+def _jv(y, v, row, s, p, ys, ss):
     """Tangent-linear equations J(y)·v of :func:`_deriv` (all 10 states).  Dead-zone
-    slopes 0/1 (the forces are continuous); dσ_j = (1 − σ_j²)/v̄_ε dv̄_j."""
+    slopes 0/1 (the forces are continuous) taken at state ``ys``, fraction ``ss`` (= y, s
+    but on a piece of a split step, see :func:`.rhs._rk4_tangent`); dσ_j = (1 − σ_j²)/v̄_ε
+    dv̄_j."""
     delta = y[0] + y[2] - y[4]
-    slope = 1.0 if abs(delta) > _c(row, s, Q_BACKLASH) else 0.0
+    slope = 1.0 if abs(ys[0] + ys[2] - ys[4]) > _c(row, ss, Q_BACKLASH) else 0.0
     k = _c(row, s, Q_STIFFNESS)
     f = k * dead_zone(delta, _c(row, s, Q_BACKLASH)) + p[P_2ZETA] * (y[1] + y[3] - y[5])
     df = k * slope * (v[0] + v[2] - v[4]) + p[P_2ZETA] * (v[1] + v[3] - v[5])
@@ -129,9 +131,9 @@ def _jv(y, v, row, s, p):
             dsig = (1.0 - sig * sig) * p[P_INV_VSCALE] * (g * v[1] + v[7] - v[9])
             dgam += cmu * dsig * g
             dfs += cmu * dsig
-    sy, sx = _support_jv(y[2], y[6], v[2], v[3], v[6], v[7], p,
+    sy, sx = _support_jv(ys[2], ys[6], v[2], v[3], v[6], v[7], p,
                          P_KSY, P_CSY, P_BSY, P_KSX, P_CSX, P_BSX)
-    py, px = _support_jv(y[4], y[8], v[4], v[5], v[8], v[9], p,
+    py, px = _support_jv(ys[4], ys[8], v[4], v[5], v[8], v[9], p,
                          P_KPY, P_CPY, P_BPY, P_KPX, P_CPX, P_BPX)
     return (v[1], -(1.0 + gam) * df - dgam * f, v[3], sy - p[P_RS] * df, v[5],
             py + p[P_RP] * df, v[7], sx - p[P_RS] * (df * fs + f * dfs), v[9],
@@ -139,8 +141,9 @@ def _jv(y, v, row, s, p):
 
 
 @nb.njit(**_JIT)
-def _rk4(y, v, tangent, h, row, s0, s1, p):
-    """One RK4 step of length h from fraction s0 to s1 of the step (and of v if tangent)."""
+def _rk4(y, v, tangent, h, row, s0, s1, p, piece=False):
+    """One RK4 step of length h from fraction s0 to s1 of the step (and of v if tangent;
+    on a ``piece`` of a split step with the slopes of its midpoint stage throughout)."""
     c = 0.5 * h
     sm = 0.5 * (s0 + s1)
     k1 = _deriv(y, row, s0, p)
@@ -154,10 +157,10 @@ def _rk4(y, v, tangent, h, row, s0, s1, p):
     yn = _rk4_sum(y, w, k1, k2, k3, k4)
     if not tangent:
         return yn, v
-    j1 = _jv(y, v, row, s0, p)
-    j2 = _jv(y2, _axpy10(v, c, j1), row, sm, p)
-    j3 = _jv(y3, _axpy10(v, c, j2), row, sm, p)
-    j4 = _jv(y4, _axpy10(v, h, j3), row, s1, p)
+    j1 = _jv(y, v, row, s0, p, y2 if piece else y, sm if piece else s0)
+    j2 = _jv(y2, _axpy10(v, c, j1), row, sm, p, y2, sm)
+    j3 = _jv(y3, _axpy10(v, c, j2), row, sm, p, y2 if piece else y3, sm)
+    j4 = _jv(y4, _axpy10(v, h, j3), row, s1, p, y2 if piece else y4, sm if piece else s1)
     return yn, _rk4_sum(v, w, j1, j2, j3, j4)
 
 
@@ -194,9 +197,9 @@ def _step(y, v, tangent, locate, h, row, p):
         if theta < 0.0:
             break
         s1 = s0 + theta * (1.0 - s0)
-        y, v = _rk4(y, v, tangent, (s1 - s0) * h, row, s0, s1, p)
+        y, v = _rk4(y, v, tangent, (s1 - s0) * h, row, s0, s1, p, True)
         s0 = s1
-        yn, vn = _rk4(y, v, tangent, (1.0 - s0) * h, row, s0, 1.0, p)
+        yn, vn = _rk4(y, v, tangent, (1.0 - s0) * h, row, s0, 1.0, p, True)
         theta = _first_crossing(_crossing_frame(y, p), _crossing_frame(yn, p),
                                 _ends(row, s0), _ends(row, 1.0), (1.0 - s0) * h, p)
     return yn, vn
@@ -259,4 +262,4 @@ def _deriv_py(y, row, s, p):
 
 @nb.njit(**_JIT)
 def _jv_py(y, v, row, s, p):
-    return _jv(y, v, row, s, p)
+    return _jv(y, v, row, s, p, y, s)
