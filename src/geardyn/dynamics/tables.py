@@ -26,6 +26,28 @@ Q_STIFFNESS, Q_GAMMA, Q_FRICTION, Q_BACKLASH, Q_ERROR_ACCEL = range(5)
 N_QUANTITIES = 5
 _EDGE = 1e-12  # one-sided limits at breakpoints, in mesh periods
 _SPLINES: dict = {}  # segment splines by content (segment_interp)
+_PHASE_MEMO: dict = {}  # phase functions that a sweep's values share, by content (_memo)
+
+
+def _key(x) -> tuple:
+    """A content key of an array-like (shape and bytes)."""
+    a = np.asarray(x, float)
+    return a.shape, a.tobytes()
+
+
+def _memo(key: tuple, compute):
+    """``compute()`` once per content ``key``: the phase functions that do not depend on
+    the swept parameter (geometry, stiffness, load shares) are the same for every value
+    of a sweep, and were most of a table build.  The arrays are shared: read-only."""
+    out = _PHASE_MEMO.get(key)
+    if out is None:
+        if len(_PHASE_MEMO) > 256:
+            _PHASE_MEMO.clear()
+        out = compute()
+        for a in (out if isinstance(out, tuple) else (out,)):
+            a.setflags(write=False)
+        _PHASE_MEMO[key] = out
+    return out
 
 
 def step_grid(breakpoints: np.ndarray, steps_per_period: int) -> np.ndarray:
@@ -105,6 +127,14 @@ def load_shares(model: GearModel, phi: np.ndarray, cache: dict | None = None) ->
     linearly from 1/3 to 2/3 and the leaving pair's falls from 2/3 to 1/3; 1 in single
     contact.  ``ltca``: the loaded-contact shares of the stiffness stage.
     """
+    if cache is None:
+        table = model.load_share_table if model.load_sharing == "ltca" else ()
+        return _memo(("shares", model.pair, model.load_sharing, _key(table), _key(phi)),
+                     lambda: _load_shares(model, phi, None))
+    return _load_shares(model, phi, cache)
+
+
+def _load_shares(model: GearModel, phi: np.ndarray, cache: dict | None) -> np.ndarray:
     pair = model.pair
     n_pairs = pair.max_pairs
     contact = np.array([pair.in_contact(phi, j) for j in range(n_pairs)], dtype=float)
@@ -133,6 +163,15 @@ def stiffness(model: GearModel, phi: np.ndarray, cache: dict | None = None) -> n
     at μ0 (Fig. 8b), linear in μ between the stage's friction coefficients."""
     if model.friction_dependent_stiffness:
         return _friction_dependent_stiffness(model, phi, cache)
+    if cache is None:
+        return _memo(("stiffness", model.pair, model.stiffness_source,
+                      model.double_to_single_ratio, _key(model.stiffness_harmonics),
+                      _key(model.stiffness_table), _key(phi)),
+                     lambda: _stiffness(model, phi, None))
+    return _stiffness(model, phi, cache)
+
+
+def _stiffness(model: GearModel, phi: np.ndarray, cache: dict | None) -> np.ndarray:
     if model.stiffness_source == "rectangular":
         eps1 = model.pair.contact_ratio - 1.0
         r = model.double_to_single_ratio
@@ -172,13 +211,22 @@ def pair_friction(model: GearModel, phi: np.ndarray, cache: dict | None = None):
     pair = model.pair
     shares = load_shares(model, phi, cache)
     cmu = shares * friction_magnitudes(model, phi, shares)
-    lam = np.array([pair.direction(phi, j) for j in range(shares.shape[0])])
-    weight = []
-    for j in range(shares.shape[0]):
-        ls, lp = pair.friction_arms(phi, j)
-        weight.append(ls * model.base_radius_pinion / model.inertia_pinion
-                      + lp * model.base_radius_gear / model.inertia_gear)
-    return cmu, lam, np.array(weight)
+
+    def arms():
+        lam = np.array([pair.direction(phi, j) for j in range(shares.shape[0])])
+        weight = []
+        for j in range(shares.shape[0]):
+            ls, lp = pair.friction_arms(phi, j)
+            weight.append(ls * model.base_radius_pinion / model.inertia_pinion
+                          + lp * model.base_radius_gear / model.inertia_gear)
+        return lam, np.array(weight)
+
+    if cache is not None:
+        return (cmu, *arms())
+    lam, weight = _memo(("arms", pair, shares.shape[0], model.base_radius_pinion,
+                         model.inertia_pinion, model.base_radius_gear, model.inertia_gear,
+                         _key(phi)), arms)
+    return cmu, lam, weight
 
 
 def friction_terms(model: GearModel, phi: np.ndarray,
