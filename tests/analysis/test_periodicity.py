@@ -95,3 +95,18 @@ def test_non_finite_points_and_bad_arguments():
         detect_period(periodic_points(2), -1.0)
     with pytest.raises(ValueError, match="max_period"):
         detect_period(periodic_points(2), REL_TOL, max_period=0)
+
+
+def test_distinct_count_is_the_same_greedy_clustering_on_both_paths(monkeypatch):
+    """The pairwise table (stored records) and the per-cluster pass (long records) give
+    the same count: here 3 tight clusters plus 40 scattered points, shuffled."""
+    from geardyn.analysis import periodicity
+
+    rng = np.random.default_rng(5)
+    centres = np.array([[0.0, 0.0], [1.0, 0.5], [-0.7, 0.9]])
+    tight = centres[rng.integers(0, 3, 160)] + 1e-6 * rng.standard_normal((160, 2))
+    x = rng.permutation(np.vstack([tight, rng.uniform(-1, 1, (40, 2))]))
+    pairwise = periodicity.count_distinct(x)
+    monkeypatch.setattr(periodicity, "_PAIRWISE_MAX", 10)
+    assert periodicity.count_distinct(x) == pairwise
+    assert 3 < pairwise <= 43      # the 3 clusters, plus scattered points not within tol

@@ -92,7 +92,8 @@ def detect_period(points, rel_tol: float = 1.0e-3, max_period: int = MAX_PERIOD,
     tol = point_tolerance(x, rel_tol, scale=scale, magnitude_floor=magnitude_floor)
     n_points = x.shape[0]
     for n in range(1, min(max_period, n_points // 2) + 1):
-        if np.all(np.abs(x[n:] - x[:-n]) <= tol):
+        # the first pair rejects most n of a non-periodic record at once
+        if np.all(np.abs(x[n] - x[0]) <= tol) and np.all(np.abs(x[n:] - x[:-n]) <= tol):
             return n
     return 0
 
@@ -110,13 +111,29 @@ def count_distinct(points, rel_tol: float = 1.0e-3, *, scale: float | None = Non
     if x.shape[0] == 0:
         return 0
     tol = point_tolerance(x, rel_tol, scale=scale, magnitude_floor=magnitude_floor)
-    remaining = x
+    if x.shape[0] > _PAIRWISE_MAX:  # long records: one pass per cluster
+        remaining = x
+        count = 0
+        while remaining.shape[0]:
+            same = np.all(np.abs(remaining - remaining[0]) <= tol, axis=1)
+            remaining = remaining[~same]
+            count += 1
+        return count
+    # the same greedy clusters from the pairwise table (a stored record: ~10x faster)
+    same = np.ones((x.shape[0], x.shape[0]), dtype=bool)
+    for k in range(x.shape[1]):   # per state: a reduction over a short last axis is slow
+        same &= np.abs(x[:, None, k] - x[None, :, k]) <= tol
+    remaining = np.ones(x.shape[0], dtype=bool)
     count = 0
-    while remaining.shape[0]:
-        same = np.all(np.abs(remaining - remaining[0]) <= tol, axis=1)
-        remaining = remaining[~same]
-        count += 1
+    for i in range(x.shape[0]):
+        if remaining[i]:
+            remaining &= ~same[i]
+            count += 1
     return count
+
+
+_PAIRWISE_MAX = 2000
+"""Longest record whose distinct points are counted from the pairwise table (memory N²)."""
 
 
 
@@ -148,10 +165,20 @@ def band_period(points, max_period: int = MAX_PERIOD, *, rel_tol: float = 1.0e-3
                                                    magnitude_floor=magnitude_floor):
         return 0
     for n in range(2, min(max_period, x.shape[0] // 2) + 1):
-        lo = np.array([x[i::n].min(axis=0) for i in range(n)])
-        hi = np.array([x[i::n].max(axis=0) for i in range(n)])
+        lo, hi = _phase_boxes(x, n)
         separated = ((hi[:, None, :] < lo[None, :, :]) | (hi[None, :, :] < lo[:, None, :])).any(-1)
         np.fill_diagonal(separated, True)
         if separated.all():
             return n
     return 0
+
+
+def _phase_boxes(x: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray]:
+    """Per phase i < n, the bounding box (min, max per state) of x[i], x[i + n], …"""
+    full = (x.shape[0] // n) * n
+    blocks = x[:full].reshape(-1, n, x.shape[1])
+    lo, hi = blocks.min(axis=0), blocks.max(axis=0)
+    rest = x[full:]   # the first len(rest) phases have one more point
+    lo[:len(rest)] = np.minimum(lo[:len(rest)], rest)
+    hi[:len(rest)] = np.maximum(hi[:len(rest)], rest)
+    return lo, hi
