@@ -35,15 +35,6 @@ QUANTITIES = {
 }
 
 
-def variant_inputs(config: Mapping) -> tuple[str, ...]:
-    """Upstream stage outputs a variant job reads: the stiffness stage always (the
-    friction-dependent stiffness variant needs it), the friction table when the config's
-    friction model does."""
-    from .parameters import needs_friction_table
-
-    return ("mesh_stiffness",) + (("friction_table",) if needs_friction_table(config) else ())
-
-
 def variant_config(config: Mapping, name: str) -> dict:
     """The study config of variant ``name``: its overrides applied, validated again (an
     invalid override is a one-line error naming the key); only the study's sweeps."""
@@ -57,6 +48,7 @@ def variant_config(config: Mapping, name: str) -> dict:
     out = copy.deepcopy(dict(config))
     out["sweeps"] = {s: out["sweeps"][s] for s in config["model_variants"]["sweeps"]}
     out["cases"] = {}
+    out["maps"] = {}   # the variant study has no maps (their μ0 need not be in its tables)
     study = config["model_variants"]
     out["solver"] = {**out["solver"], "transient_periods": study["transient_periods"],
                      "recorded_periods": study["recorded_periods"]}
@@ -96,7 +88,8 @@ def comparison(variant: str, datasets: Sequence[xr.Dataset]) -> list[dict]:
     """Rows of ``tables/model_variants_vs_paper.csv`` for one variant's study sweeps."""
     rows = []
     for ds in datasets:
-        mu0 = json.loads(ds.attrs["dimensionless_groups_json"])["friction_coefficient"]
+        friction_coefficient = json.loads(ds.attrs["dimensionless_groups_json"])[
+            "friction_coefficient"]
         for r in paper_rows(ds):
             for quantity, (fig, regime, kind, bound) in QUANTITIES.items():
                 if r["figure"] != fig or r["regime"] != regime or r["kind"] != kind:
@@ -105,7 +98,8 @@ def comparison(variant: str, datasets: Sequence[xr.Dataset]) -> list[dict]:
                 ours = r[f"ours_{bound}"]
                 rows.append({
                     "variant": variant, "sweep": r["sweep"], "figure": fig,
-                    "panel": r["panel"], "friction_coefficient": mu0, "quantity": quantity,
+                    "panel": r["panel"], "friction_coefficient": friction_coefficient,
+                    "quantity": quantity,
                     "unit": r["unit"], "paper": paper, "ours": ours,
                     "error": (ours - paper) if ours != "" and paper != "" else "",
                     "ours_description": r["ours"]})
