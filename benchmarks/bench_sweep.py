@@ -35,6 +35,8 @@ from harness import append_results  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[1]
 SWEEP = "fig09b"
+MODEL_SECTIONS = ("run", "gear", "material", "operating", "stiffness", "lubricant", "friction",
+                  "backlash", "dynamics", "solver", "analysis", "sweeps")
 
 
 def _mesh_stiffness(path: Path) -> None:
@@ -47,11 +49,12 @@ def _mesh_stiffness(path: Path) -> None:
 
 
 def _config(path: Path) -> None:
-    """config/config.yaml with sweep fig09b alone, without keys the previous tree lacks
-    (``chains``: each run sets its own decomposition)."""
+    """config/config.yaml with sweep fig09b alone and the model sections, without keys the
+    previous tree lacks (``chains``: each run sets its own decomposition; later studies)."""
     import yaml
 
     config = yaml.safe_load((REPO / "config" / "config.yaml").read_text())
+    config = {k: v for k, v in config.items() if k in MODEL_SECTIONS}
     config["sweeps"] = {SWEEP: {k: v for k, v in config["sweeps"][SWEEP].items()
                                 if k != "chains"}}
     path.write_text(yaml.safe_dump(config))

@@ -45,7 +45,7 @@ rule analyse_chunk:
     threads: 1
     resources:
         mem_mb=2000,
-        runtime=30,
+        runtime=120,
     script:
         "../scripts/analyse_chunk.py"
 

@@ -45,9 +45,10 @@ default-resources:
 
 # --- job sizing --------------------------------------------------------------------------
 # Measured (docs/slurm.md, "Sizing"): one paper-config chunk (2 directions x 4 chains of
-# 125 values + 10 warm-up, 8 SIMD lanes, x 700 mesh periods x 256 steps) takes 15-16 s on
-# one core at load 8; a trajectory case of the test config 2-4 s. Submitted one by one these would be
-# 18 + 12 jobs of seconds, dominated by queue wait and start-up. Grouping bundles them: 6
+# 125 values + 10 warm-up, 8 SIMD lanes, x 700 mesh periods x 256 steps) takes 15-35 s on
+# one shared core (load 8-10), its analysis 17 s (Fig. 9b) to 10 min (Fig. 13b); a
+# trajectory case of the test config 2-4 s. Submitted one by one these would be 18 + 12
+# jobs of seconds, dominated by queue wait and start-up. Grouping bundles them: 6
 # chunks (or all 12 cases, or all 9 assemblies) form one SLURM job, run one after another
 # on one CPU (`cores: 1` is the width of a group job; it does not limit how many jobs are
 # queued at once: that is `jobs`). The paper config then submits 38 SLURM jobs: 3 chunk
@@ -86,7 +87,7 @@ set-threads:
   friction_table: 2
 set-resources:
   sweep_chunk: {runtime: 5, mem_mb: 1000, cpus_per_task: 1}
-  analyse_chunk: {runtime: 60, mem_mb: 2000, cpus_per_task: 1}
+  analyse_chunk: {runtime: 120, mem_mb: 2000, cpus_per_task: 1}
   assemble_sweep: {runtime: 2, mem_mb: 1000, cpus_per_task: 1}
   map_tile: {runtime: 10, mem_mb: 1500, cpus_per_task: 1}
   assemble_map: {runtime: 5, mem_mb: 2000, cpus_per_task: 1}
