@@ -43,10 +43,13 @@ def calibration_rows(config: Mapping, design_evals: Sequence[Mapping], refinemen
     return rows
 
 
-def vs_paper_rows(config: Mapping, refinement: Mapping) -> list[dict]:
+def vs_paper_rows(config: Mapping, refinement: Mapping,
+                  design_evals: Sequence[Mapping] = ()) -> list[dict]:
     """Rows of ``calibration_vs_paper.csv``: per paper number, the paper's value, the
     default model's and each fit's (fine sweeps), signed normalised errors, whether the
-    number is held out of the fit, and the number it conflicts with."""
+    number is held out of the fit, the number it conflicts with, and the smallest error
+    any evaluated point reached (``closest_error``, ``closest_point``: whether any point
+    of the space, design or refinement, reproduces it)."""
     cal = config["calibration"]
     cap = cal["error_cap"]
     conflicts = {}
@@ -66,6 +69,18 @@ def vs_paper_rows(config: Mapping, refinement: Mapping) -> list[dict]:
             row[f"{name}_held_out"] = int(n["figure"] not in fit["figures"])
     for row in table.values():
         row["conflicts_with"] = conflicts.get(row["number"], "")
+    labelled = [("default", refinement["default"])]
+    labelled += [(f"design {ev['point']}", ev) for ev in design_evals]
+    labelled += [(f"refine {name} {k}", refinement["evaluations"][h["key"]])
+                 for name, fit in refinement["fits"].items()
+                 for k, h in enumerate(fit["history"])]
+    for label, ev in labelled:
+        for n in numbers(ev["rows"], cal["scales"], cap):
+            row = table.get(n["number"])
+            if row is None or n["ours"] is None:
+                continue
+            if "closest_error" not in row or abs(n["error"]) < abs(row["closest_error"]):
+                row.update(closest_error=n["error"], closest_point=label)
     return list(table.values())
 
 

@@ -146,7 +146,7 @@ def run_report(config, inputs, outputs, *, log=None, **_):
     _, text = calibrated_config(cfg, refinement)
     if outputs.get("table"):
         write_csv(rows, outputs["table"])
-        write_csv(vs_paper_rows(cfg, refinement), outputs["vs_paper"])
+        write_csv(vs_paper_rows(cfg, refinement, design_evals), outputs["vs_paper"])
         write_csv(sens, outputs["sensitivity"])
         Path(outputs["calibrated"]).write_text(text, encoding="utf-8")
         axes = most_influential(sens, f"score_{cal['calibrated_fit']}", parameters(cfg))
