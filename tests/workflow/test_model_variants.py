@@ -41,3 +41,27 @@ def test_model_variants_target_writes_table_and_figure(workflow_repo, study, sna
     assert list(config["model_variants"]["variants"]) == ["dynamic_sliding"]
     assert config["model_variant"] == "dynamic_sliding"
     assert config["friction"]["sliding"] == "dynamic"   # the variant's override applied
+
+
+def test_cli_model_variant_equals_the_workflow_datasets(workflow_repo, study, snakemake_run,
+                                                        tmp_path):
+    """`geardyn model-variant` (no Snakemake) writes the rule's datasets, bit for bit in
+    every variable and with the same config slice as provenance."""
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    snakemake_run(workflow_repo, "model_variants", run="variants", cores=1)   # up to date if run
+    proc = subprocess.run([str(Path(sys.executable).parent / "geardyn"), "model-variant",
+                           "--config", "config/test.yaml", "--variant", "current", "--out",
+                           str(tmp_path)], cwd=workflow_repo, capture_output=True, text=True,
+                          timeout=600)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    for sweep in study.config["model_variants"]["sweeps"]:
+        cli = read_dataset(tmp_path / f"{sweep}.nc")
+        wf = read_dataset(workflow_repo / "results" / "variants" / "model_variants" / "current"
+                          / f"{sweep}.nc")
+        assert config_of(cli) == config_of(wf), sweep
+        assert set(cli.variables) == set(wf.variables), sweep
+        for name in cli.variables:
+            assert cli[name].variable.equals(wf[name].variable), name   # NaN = NaN
