@@ -1,4 +1,5 @@
-# The same study as config.yaml, tiny, for CI: 12 values per panel, 2 chunks, short records.
+# The same study as config.yaml, tiny, for CI: 12 values per panel, 2 chunks of 2 chains,
+# short records.
 # Every key, its unit and default: src/geardyn/schemas/*.schema.yaml and config/README.md.
 run: test
 
@@ -7,7 +8,8 @@ solver:
   transient_periods: 60
   recorded_periods: 24
 
-# Record extension of values whose indicators disagree (docs/analysis.md#record-extension), kept short.
+# Record extension of values whose indicators disagree (docs/analysis.md#record-extension),
+# kept short.
 analysis:
   extend_record: [120]
 
@@ -15,17 +17,18 @@ analysis:
 # Fig. 11: vs half backlash at Ω = 2.4. Fig. 13: vs μ0 at Ω = 2.4 for ζ = 0.05, 0.07, 0.09
 # (the paper does not state Fig. 13's backlash: the default 40 µm is used).
 sweeps:
-  fig09a: &speed {parameter: omega, start: 0.5, stop: 3.5, points: 12, chunks: 2, overlap: 2,
-                  directions: [up, down], set: {friction_coefficient: 0.0}, figure: fig09, panel: a}
+  fig09a: &speed {parameter: omega, start: 0.5, stop: 3.5, points: 12, chunks: 2, chains: 2,
+                  overlap: 2, directions: [up, down], set: {friction_coefficient: 0.0},
+                  figure: fig09, panel: a}
   fig09b: {<<: *speed, set: {friction_coefficient: 0.05}, panel: b}
   fig09c: {<<: *speed, set: {friction_coefficient: 0.09}, panel: c}
   fig11a: &backlash {parameter: half_backlash, start: 0.0, stop: 1.6e-5, points: 12, chunks: 2,
-                     overlap: 2, directions: [up, down],
+                     chains: 2, overlap: 2, directions: [up, down],
                      set: {omega: 2.4, friction_coefficient: 0.0}, figure: fig11, panel: a}
   fig11b: {<<: *backlash, set: {omega: 2.4, friction_coefficient: 0.05}, panel: b}
   fig11c: {<<: *backlash, set: {omega: 2.4, friction_coefficient: 0.09}, panel: c}
   fig13a: &friction {parameter: friction_coefficient, start: 0.0, stop: 1.0, points: 12,
-                     chunks: 2, overlap: 2, directions: [up, down],
+                     chunks: 2, chains: 2, overlap: 2, directions: [up, down],
                      set: {omega: 2.4, mesh_damping_ratio: 0.05}, figure: fig13, panel: a}
   fig13b: {<<: *friction, set: {omega: 2.4, mesh_damping_ratio: 0.07}, panel: b}
   fig13c: {<<: *friction, set: {omega: 2.4, mesh_damping_ratio: 0.09}, panel: c}
@@ -57,3 +60,33 @@ friction:
 
 # The model-variant study (docs/model.md, friction models), tiny.
 model_variants: {points: 8, transient_periods: 60, recorded_periods: 24, extend_record: [120]}
+
+# Two-parameter regime maps (docs/maps.md), tiny: 12 speeds x 4 friction coefficients.
+maps:
+  speed_friction:
+    inner: {parameter: omega, start: 0.5, stop: 3.5, points: 12, chunks: 2, overlap: 2}
+    outer: {parameter: friction_coefficient, start: 0.0, stop: 0.09, points: 4, blocks: 2}
+    extend_record: [96]
+
+# The calibration (docs/calibration.md), tiny: three parameters, 6 design points, three sweeps.
+calibration:
+  design_points: 6
+  sweeps: [fig09a, fig09b, fig11a]
+  coarse: {points: 8, chunks: 2, overlap: 2, transient_periods: 40, recorded_periods: 24}
+  fine: {points: 10, chunks: 2, overlap: 2, transient_periods: 40, recorded_periods: 24}
+  fits: {fig09: [fig09], all: [fig09, fig11]}
+  refine: {starts: 1, max_evaluations: 3, initial_step: 0.2}
+  parameters:
+    transmission_error_1:
+      paths: [dynamics.transmission_error.0.amplitude]
+      low: 6.0e-6
+      high: 1.0e-5
+      source: "a narrow part of the paper config's range (the test keeps the calibration tiny)"
+    support_damping:
+      paths: [dynamics.supports.pinion.damping_ratio_y, dynamics.supports.gear.damping_ratio_y]
+      low: 0.03
+      high: 0.08
+      source: "a narrow part of the paper config's range"
+    mesh_damping_mass:
+      choices: {equivalent: [dynamics.mesh_damping_mass=equivalent], translational: [dynamics.mesh_damping_mass=translational]}
+      source: "the two readings of eq. (5)"

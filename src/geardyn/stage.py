@@ -207,7 +207,7 @@ def run_rule(stage: Stage, smk) -> Any:
 
 # ---- every stage -------------------------------------------------------------------------
 STAGE_PACKAGES = ("stiffness", "friction", "backlash", "dynamics", "analysis", "archive",
-                  "continuation")
+                  "continuation", "maps", "calibration")
 """The stage packages; each ``geardyn.<name>.stage`` lists its stages in ``STAGES``."""
 
 
