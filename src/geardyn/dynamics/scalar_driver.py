@@ -13,6 +13,7 @@ compiles (and caches) one specialisation of the loop per model type.
 
 from __future__ import annotations
 
+import functools
 from collections import namedtuple
 
 import numba as nb
@@ -118,6 +119,19 @@ def _freeze(b, rec, n_record, tangent, Y, poincare, stats, lle):
         lle[b] = np.nan
 
 
+@nb.njit(inline="always", **_JIT)
+def _record_section(y, b, rec, n_steps, record_traj, tab, p, poincare, traj, traj_force):
+    """Record period ``rec`` begins: its Poincaré point (φ = 0) and, with ``record_traj``,
+    the first trajectory point of the period."""
+    for k in range(10):
+        poincare[b, rec, k] = y[k]
+    if record_traj:
+        j = rec * n_steps
+        for k in range(10):
+            traj[b, j, k] = y[k]
+        traj_force[b, j] = _force(y, _node(tab, 0, 0, b), p)
+
+
 @nb.njit(**_JIT)
 def _integrate_one(kind, Y, tab, h, par, n_transient, n_record, locate, bound,
                    poincare, stats, status, traj, traj_force, lle, b):
@@ -135,13 +149,8 @@ def _integrate_one(kind, Y, tab, h, par, n_transient, n_record, locate, bound,
     for period in range(n_transient + n_record):
         rec = period - n_transient
         if rec >= 0:
-            for k in range(10):
-                poincare[b, rec, k] = y[k]
-            if record_traj:
-                j = rec * n_steps
-                for k in range(10):
-                    traj[b, j, k] = y[k]
-                traj_force[b, j] = _force(y, _node(tab, 0, 0, b), p)
+            _record_section(y, b, rec, n_steps, record_traj, tab, p, poincare, traj,
+                            traj_force)
         for i in range(n_steps):
             hi = h[b, i]
             y, v = _model_step(kind, y, v, tangent, locate, tab, i, hi, p, b)
@@ -190,7 +199,18 @@ def _integrate_one(kind, Y, tab, h, par, n_transient, n_record, locate, bound,
 @nb.njit(**_JIT)
 def drive_block(kind, Y, tab, h, par, n_transient, n_record, locate, bound,
                 poincare, stats, status, traj, traj_force, lle, b0, b1):
-    """Trajectories b0 ≤ b < b1 of model ``kind``, one after the other, in one thread."""
+    """Advance trajectories b0 ≤ b < b1 of model ``kind``, one after the other, in one
+    thread.
+
+    Y : (B, 10) state, updated in place.  tab : (B, N, 3, Q) phase tables.  h : (B, N)
+    step lengths in τ.  par : (B, P) constants.  poincare : (B, n_record, 10) out.
+    stats : (B, N_STATS) out.  status : (B,) int8 out.  traj : (B, T, 10) with
+    T = n_record·N + 1, or T = 0; traj_force : (B, T).  lle : (B,) out, or size 0: the
+    largest Lyapunov exponent of the coupled δ-subsystem per mesh period over the recorded
+    periods, from a tangent vector renormalised every period (Benettin).  A diverged
+    trajectory is frozen (state zeroed, NaN records) at the end of the period it
+    diverged in.
+    """
     for b in range(b0, b1):
         _integrate_one(kind, Y, tab, h, par, n_transient, n_record, locate, bound,
                        poincare, stats, status, traj, traj_force, lle, b)
@@ -231,28 +251,9 @@ DefaultModel = kernel_model("DefaultModel", __name__, _default_params, _default_
 DEFAULT = DefaultModel()
 
 
-def integrate_block(Y, tab, h, par, n_transient, n_record, locate, bound,
-                    poincare, stats, status, traj, traj_force, lle, b0, b1):
-    """Advance trajectories b0 ≤ b < b1 of eq. (37), one after the other, in one thread.
-
-    Y : (B, 10) state, updated in place.  tab : (B, N, 3, Q) phase tables.  h : (B, N)
-    step lengths in τ.  par : (B, 16) constants.  poincare : (B, n_record, 10) out.
-    stats : (B, N_STATS) out.  status : (B,) int8 out.  traj : (B, T, 10) with
-    T = n_record·N + 1, or T = 0; traj_force : (B, T).  lle : (B,) out, or size 0: the
-    largest Lyapunov exponent of the coupled δ-subsystem per mesh period over the recorded
-    periods, from a tangent vector renormalised every period (Benettin).  A diverged
-    trajectory is frozen (state zeroed, NaN records) at the end of the period it
-    diverged in.
-    """
-    drive_block(DEFAULT, Y, tab, h, par, n_transient, n_record, locate, bound,
-                poincare, stats, status, traj, traj_force, lle, b0, b1)
-
-
-def integrate_parallel(Y, tab, h, par, n_transient, n_record, locate, bound,
-                       poincare, stats, status, traj, traj_force, lle, block):
-    """:func:`integrate_block` over blocks of ``block`` trajectories in parallel threads."""
-    drive_parallel(DEFAULT, Y, tab, h, par, n_transient, n_record, locate, bound,
-                   poincare, stats, status, traj, traj_force, lle, block)
+# eq. (37): (Y, tab, h, par (B, 16), ..., b0, b1) as drive_block, and (..., block)
+integrate_block = functools.partial(drive_block, DEFAULT)
+integrate_parallel = functools.partial(drive_parallel, DEFAULT)
 
 
 def allocate_outputs(n_batch: int, n_record: int, n_steps: int, record_trajectory: bool,

@@ -24,11 +24,12 @@ import numba as nb
 import numpy as np
 
 from .crossing import _first_crossing, _split_step
-from .rhs import (_JIT, P_2ZETA, P_BPX, P_BPY, P_BSX, P_BSY, _force, _node, _params, _rk4,
+from .rhs import (_JIT, P_2ZETA, P_BPX, P_BPY, P_BSX, P_BSY, _node, _params, _rk4,
                   _rk4_tangent, dead_zone)
 from .scalar_driver import (N_STATS, S_F_INT, S_F_MAX, S_F_MIN, S_T_BACK, S_T_SEP,
                             S_T_TOTAL, S_X_MAX, S_X_MIN, S_X_SQ, STATUS_OK, _divergence,
-                            DEFAULT, _freeze, _integrate_one)
+                            DEFAULT, _freeze, _integrate_one,
+                            _record_section)
 from .tables import N_QUANTITIES
 
 # rows of w: state, tangent, their step results, constants, the step's 3 × 5 node
@@ -175,15 +176,8 @@ def _integrate_lanes(Y, tab, h, par, n_transient, n_record, locate, bound,
         if rec >= 0:
             for l in range(nl):
                 if active[l]:
-                    b = b0 + l
-                    y = _w10(w, _R_Y, l, W)
-                    for k in range(10):
-                        poincare[b, rec, k] = y[k]
-                    if record_traj:
-                        j = rec * n_steps
-                        for k in range(10):
-                            traj[b, j, k] = y[k]
-                        traj_force[b, j] = _force(y, _node(tab, 0, 0, b), _params(par, b))
+                    _record_section(_w10(w, _R_Y, l, W), b0 + l, rec, n_steps, record_traj,
+                                    tab, _params(par, b0 + l), poincare, traj, traj_force)
         for i in range(n_steps):
             for j in range(16 * W):  # this step's node coefficients and step lengths
                 w[_R_Q * W + j] = tabl[i, j]

@@ -23,6 +23,8 @@ loop and drivers of :mod:`.scalar_driver` (this module supplies the grid step).
 
 from __future__ import annotations
 
+import functools
+
 import numba as nb
 import numpy as np
 
@@ -229,19 +231,10 @@ VariantModel = kernel_model("VariantModel", __name__, _variant_params, _variant_
 VARIANT = VariantModel()
 
 
-def integrate_block(Y, tab, h, par, n_transient, n_record, locate, bound,
-                    poincare, stats, status, traj, traj_force, lle, b0, b1):
-    """As :func:`.kernel.integrate_block`, with ``tab`` (B, N, 3, N_VARIANT_QUANTITIES)
-    and ``par`` (B, N_PARAMS) of :func:`parameter_vector`."""
-    drive_block(VARIANT, Y, tab, h, par, n_transient, n_record, locate, bound,
-                poincare, stats, status, traj, traj_force, lle, b0, b1)
-
-
-def integrate_parallel(Y, tab, h, par, n_transient, n_record, locate, bound,
-                       poincare, stats, status, traj, traj_force, lle, block):
-    """:func:`integrate_block` over blocks of ``block`` trajectories in parallel threads."""
-    drive_parallel(VARIANT, Y, tab, h, par, n_transient, n_record, locate, bound,
-                   poincare, stats, status, traj, traj_force, lle, block)
+# as kernel.integrate_block / integrate_parallel, with tab (B, N, 3, N_VARIANT_QUANTITIES)
+# and par (B, N_PARAMS) of parameter_vector
+integrate_block = functools.partial(drive_block, VARIANT)
+integrate_parallel = functools.partial(drive_parallel, VARIANT)
 
 
 def right_hand_side(y, row, s, par):
