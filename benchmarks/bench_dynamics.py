@@ -11,9 +11,10 @@ Measures, in one run on this machine:
   3. a 1000-value Ω sweep × (500 transient + 200 recorded) periods × 256 steps on one core
      (16 continuation chains of consecutive sub-ranges with a 10-value warm-up overlap,
      advanced in lockstep), with the SIMD path (the default for batches) and the scalar one;
-  4. ``--variants``: the cost of each friction model (docs/model.md) against eq. (37), and
-     ``--before SRC``: the default model's kernel of another source tree (e.g. the
-     starting commit) and of this one, alternating in subprocesses of the same run.
+  4. ``--variants``: the cost of each friction model (docs/model.md) against eq. (37);
+  5. ``--before SRC [--rounds N]``: the default model's kernel (batch 1 scalar, batch 64
+     SIMD on 1 and 2 threads) of another source tree (e.g. the starting commit) and of
+     this one, alternating in subprocesses of the same run (alone or after ``--variants``).
 """
 from __future__ import annotations
 
@@ -117,8 +118,10 @@ from bench_dynamics import kernel_ns_per_step
 from geardyn.config import load_config
 from geardyn.dynamics.parameters import GearModel
 m = GearModel.from_config(load_config()).with_scalar("friction_coefficient", 0.05)
-print(json.dumps({{f"batch {{b}}": kernel_ns_per_step(m, batch=b, periods={periods},
-                                                  simd=b > 1) for b in (1, 64)}}))
+print(json.dumps({{"batch 1": kernel_ns_per_step(m, batch=1, periods={periods}),
+                  "batch 64": kernel_ns_per_step(m, batch=64, periods={periods}, simd=True),
+                  "batch 64, 2 threads": kernel_ns_per_step(m, batch=64, periods={periods},
+                                                            threads=2, simd=True)}}))
 """
 
 
@@ -134,8 +137,9 @@ def friction_model_costs(model, periods):
 
 
 def before_after(src_before: str, periods: int, rounds: int = 2):
-    """The default model's kernel (batch 1 scalar, batch 64 SIMD) of ``src_before`` and of
-    this tree, alternating (A B A B) so that machine load hits both alike."""
+    """The default model's kernel (batch 1 scalar; batch 64 SIMD on 1 and 2 threads) of
+    ``src_before`` and of this tree, alternating (A B A B) so that machine load hits both
+    alike."""
     here = str(Path(__file__).resolve().parents[1] / "src")
     bench = str(Path(__file__).resolve().parent)
     code = _TREE_SNIPPET.format(bench=bench, periods=periods)
@@ -157,8 +161,18 @@ def main():
     ap.add_argument("--variants", action="store_true",
                     help="only the friction models' cost (item 4)")
     ap.add_argument("--before", metavar="SRC",
-                    help="with --variants: also the default kernel of the tree SRC (its src/)")
+                    help="the default kernel of the tree SRC (its src/) against this one "
+                         "(alone: only that; with --variants: after the friction models)")
+    ap.add_argument("--rounds", type=int, default=2, help="A/B rounds of --before")
     args = ap.parse_args()
+    if args.before and not args.variants:
+        periods = 20 if args.quick else 200
+        res = {"date": time.strftime("%Y-%m-%d %H:%M"), "load_average": os.getloadavg(),
+               "before_after": before_after(args.before, periods, args.rounds),
+               "load_average_end": os.getloadavg()}
+        _print_before_after(res["before_after"])
+        _append(res)
+        return
     if args.variants:
         periods = 20 if args.quick else 200
         model = GearModel.from_config(load_config())
@@ -167,15 +181,10 @@ def main():
         for name, ns in res["friction_models"].items():
             print(f"{name:34s} " + "  ".join(f"{k} {v:6.1f}" for k, v in ns.items()))
         if args.before:
-            res["before_after"] = before_after(args.before, periods)
-            for key, runs in res["before_after"].items():
-                print(f"default model, {key:6s}: " + "; ".join(
-                    ", ".join(f"{k} {v:.1f}" for k, v in r.items()) for r in runs))
+            res["before_after"] = before_after(args.before, periods, args.rounds)
+            _print_before_after(res["before_after"])
         res["load_average_end"] = os.getloadavg()
-        OUT.parent.mkdir(exist_ok=True)
-        history = json.loads(OUT.read_text()) if OUT.exists() else []
-        history.append(res)
-        OUT.write_text(json.dumps(history, indent=1))
+        _append(res)
         return
     cfg = load_config()
     model = GearModel.from_config(cfg)
@@ -217,6 +226,17 @@ def main():
                 print(f"\n1000-value Ω sweep, 700 periods x 256 steps, one core"
                       f"{' + Lyapunov' if lyap else ''}, {'SIMD' if simd else 'scalar'} kernel: "
                       f"{dt:.1f} s ({n} values incl. warm-up overlap)")
+    _append(res)
+
+
+def _print_before_after(runs_by_tree):
+    for key, runs in runs_by_tree.items():
+        print(f"default model, {key:6s}: " + "; ".join(
+            ", ".join(f"{k} {v:.1f}" for k, v in r.items()) for r in runs) + "  ns/step/traj")
+
+
+def _append(res):
+    """Append one result record to benchmarks/results/dynamics.json."""
     OUT.parent.mkdir(exist_ok=True)
     history = json.loads(OUT.read_text()) if OUT.exists() else []
     history.append(res)
