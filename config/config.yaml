@@ -1,5 +1,7 @@
-# The paper study at paper resolution (MODEL.md §7-§8): >= 1000 values per bifurcation
+# The paper study at paper resolution (docs/model.md#paper-results): >= 1000 values per bifurcation
 # panel and direction, 500 transient + 200 recorded mesh periods, 256 steps per period.
+# Each sweep: 2 jobs of 4 continuation chains per direction (8 SIMD lanes each); the chains
+# are those of 8 chunks of one chain, so the data do not depend on that split.
 # Every key, its unit and default: src/geardyn/schemas/*.schema.yaml and config/README.md.
 run: paper
 
@@ -12,17 +14,18 @@ solver:
 # Fig. 11: vs half backlash at Ω = 2.4. Fig. 13: vs μ0 at Ω = 2.4 for ζ = 0.05, 0.07, 0.09
 # (the paper does not state Fig. 13's backlash: the default 40 µm is used).
 sweeps:
-  fig09a: &speed {parameter: omega, start: 0.5, stop: 3.5, points: 1000, chunks: 8, overlap: 10,
-                  directions: [up, down], set: {friction_coefficient: 0.0}, figure: fig09, panel: a}
+  fig09a: &speed {parameter: omega, start: 0.5, stop: 3.5, points: 1000, chunks: 2, chains: 4,
+                  overlap: 10, directions: [up, down], set: {friction_coefficient: 0.0},
+                  figure: fig09, panel: a}
   fig09b: {<<: *speed, set: {friction_coefficient: 0.05}, panel: b}
   fig09c: {<<: *speed, set: {friction_coefficient: 0.09}, panel: c}
-  fig11a: &backlash {parameter: half_backlash, start: 0.0, stop: 1.6e-5, points: 1000, chunks: 8,
-                     overlap: 10, directions: [up, down],
+  fig11a: &backlash {parameter: half_backlash, start: 0.0, stop: 1.6e-5, points: 1000, chunks: 2,
+                     chains: 4, overlap: 10, directions: [up, down],
                      set: {omega: 2.4, friction_coefficient: 0.0}, figure: fig11, panel: a}
   fig11b: {<<: *backlash, set: {omega: 2.4, friction_coefficient: 0.05}, panel: b}
   fig11c: {<<: *backlash, set: {omega: 2.4, friction_coefficient: 0.09}, panel: c}
   fig13a: &friction {parameter: friction_coefficient, start: 0.0, stop: 1.0, points: 1000,
-                     chunks: 8, overlap: 10, directions: [up, down],
+                     chunks: 2, chains: 4, overlap: 10, directions: [up, down],
                      set: {omega: 2.4, mesh_damping_ratio: 0.05}, figure: fig13, panel: a}
   fig13b: {<<: *friction, set: {omega: 2.4, mesh_damping_ratio: 0.07}, panel: b}
   fig13c: {<<: *friction, set: {omega: 2.4, mesh_damping_ratio: 0.09}, panel: c}
@@ -45,3 +48,33 @@ cases:
 # The model-variant study (docs/model.md, friction models): 300 values per sweep and
 # direction, 300 transient + 100 recorded periods, one record extension to 1000 periods.
 model_variants: {points: 300}
+
+# Two-parameter regime maps (target maps, not in all; docs/maps.md): 200 inner values per
+# row and direction, 100 rows. Each row is the inner sweep at one outer value; the record
+# extension is shortened to one step of 1000 periods.
+maps:
+  speed_friction: &map_speed
+    inner: {parameter: omega, start: 0.5, stop: 3.5, points: 200, chunks: 2, overlap: 10}
+    outer: {parameter: friction_coefficient, start: 0.0, stop: 0.1, points: 100, blocks: 10}
+    extend_record: [1000]
+  speed_friction_wide:
+    <<: *map_speed
+    outer: {parameter: friction_coefficient, start: 0.0, stop: 1.0, points: 100, blocks: 10}
+  speed_backlash:
+    <<: *map_speed
+    outer: {parameter: half_backlash, start: 0.0, stop: 4.0e-5, points: 100, blocks: 10}
+  friction_damping:
+    inner: {parameter: friction_coefficient, start: 0.0, stop: 1.0, points: 200, chunks: 2,
+            overlap: 10}
+    outer: {parameter: mesh_damping_ratio, start: 0.02, stop: 0.12, points: 100, blocks: 10}
+    set: {omega: 2.4}
+    extend_record: [1000]
+
+# The calibration (docs/calibration.md): a 32-point Sobol design on coarse sweeps (24
+# values, 120 + 50 periods), Nelder-Mead from the best point of each fit on 48 values
+# (10 evaluations); the declared space is the schema default (calibration.schema.yaml).
+calibration:
+  design_points: 32
+  coarse: {points: 24, chunks: 3, overlap: 3, transient_periods: 120, recorded_periods: 50}
+  fine: {points: 48, chunks: 3, overlap: 3, transient_periods: 150, recorded_periods: 60}
+  refine: {starts: 1, max_evaluations: 10, initial_step: 0.1}

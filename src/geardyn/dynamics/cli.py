@@ -1,45 +1,47 @@
-"""``geardyn sweep``, ``geardyn point`` and ``geardyn trajectory``: the dynamics (and, for
-sweeps, the analysis) stages without Snakemake, through the same entry points."""
+"""``geardyn sweep``, ``geardyn point``, ``geardyn trajectory`` and ``geardyn
+model-variant``: the dynamics (and, for sweeps, the analysis) stages without Snakemake,
+through the same entry points."""
 
 from __future__ import annotations
 
 from ..errors import ConfigError
-from ..stage import (add_command, add_config_arguments, add_input_arguments, cli_config,
-                     non_negative, positive, print_json, upstream_datasets)
-from .stage import SWEEP_CHUNK, TRAJECTORY
+from ..commands import (cli_config, non_negative, positive, print_json, stage_command,
+                        upstream_datasets)
+from .stage import MODEL_VARIANT, SWEEP_CHUNK, TRAJECTORY
 
 UPSTREAM = ("mesh_stiffness", "friction_table")
 
 
 def register(sub) -> None:
-    p = add_command(sub, "sweep", "integrate a bifurcation sweep (or one chunk of it), "
-                    "analyse it and write its bifurcation dataset")
-    add_config_arguments(p)
+    p = stage_command(sub, "sweep", "integrate a bifurcation sweep (or one chunk of it), "
+                      "analyse it and write its bifurcation dataset", inputs=UPSTREAM,
+                      out="output NetCDF file")
     p.add_argument("--sweep", required=True, help="sweep name (config key under 'sweeps')")
     p.add_argument("--chunk", type=non_negative, help="chunk index K (0-based); default: all")
     p.add_argument("--of", type=positive,
                    help="number of chunks N (default: the sweep's 'chunks')")
-    add_input_arguments(p, *UPSTREAM)
-    p.add_argument("--out", required=True, help="output NetCDF file")
     p.set_defaults(func=run_sweep)
 
-    p = add_command(sub, "point", "integrate one parameter point and print its summary")
-    add_config_arguments(p)
-    add_input_arguments(p, *UPSTREAM)
-    p.add_argument("--json", action="store_true", help="print JSON (the only format)")
+    p = stage_command(sub, "point", "integrate one parameter point and print its summary",
+                      inputs=UPSTREAM, json="print JSON (the only format)")
     p.set_defaults(func=run_point)
 
-    p = add_command(sub, "trajectory", TRAJECTORY.help)
-    add_config_arguments(p)
+    p = stage_command(sub, "trajectory", TRAJECTORY.help, inputs=UPSTREAM,
+                      out="output NetCDF file")
     p.add_argument("--case", required=True, help="case name (config key under 'cases')")
-    add_input_arguments(p, *UPSTREAM)
-    p.add_argument("--out", required=True, help="output NetCDF file")
     p.set_defaults(func=run_trajectory)
+
+    p = stage_command(sub, "model-variant", MODEL_VARIANT.help, inputs=UPSTREAM,
+                      out="output directory: one labelled sweep dataset SWEEP.nc per study "
+                          "sweep")
+    p.add_argument("--variant", required=True,
+                   help="variant name (config key under 'model_variants.variants')")
+    p.set_defaults(func=run_model_variant)
 
 
 def _inputs(args, config) -> dict:
     """The upstream datasets this config needs: from the command line, else computed."""
-    return upstream_datasets(SWEEP_CHUNK, config, {n: getattr(args, n) for n in UPSTREAM})
+    return upstream_datasets(SWEEP_CHUNK, config, vars(args))
 
 
 def _named(config, key: str, name: str, option: str) -> None:
@@ -108,4 +110,22 @@ def run_trajectory(args) -> int:
     TRAJECTORY.run(TRAJECTORY.config(config, case=args.case), _inputs(args, config),
                    {"trajectory": args.out}, case=args.case)
     print(args.out)
+    return 0
+
+
+def run_model_variant(args) -> int:
+    from pathlib import Path
+
+    config = cli_config(args)
+    variants = config["model_variants"]["variants"]
+    if args.variant not in variants:
+        raise ConfigError(f"--variant {args.variant!r}: not in 'model_variants.variants'; "
+                          f"allowed: {', '.join(variants) or 'none'}")
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    paths = [str(out / f"{s}.nc") for s in config["model_variants"]["sweeps"]]
+    MODEL_VARIANT.run(MODEL_VARIANT.config(config, variant=args.variant),
+                      upstream_datasets(MODEL_VARIANT, config, vars(args)),
+                      {"variant_sweep": paths}, variant=args.variant)
+    print("\n".join(paths))
     return 0
