@@ -39,10 +39,10 @@ def test_numbers_are_signed_errors_normalised_by_the_axis_scale():
     got = {n["number"]: n["error"] for n in numbers(ROWS, SCALES, cap=3.0)}
     # hand-computed from ROWS (comments above)
     assert got == pytest.approx({
-        "fig09a chaos interval low": 2.0, "fig09a chaos interval high": -3.0,
-        "fig09a P2 onset low": 3.0,
-        "fig11a P1 interval low": 0.0, "fig11a P1 interval high": -5.2,
-        "fig11a chaos interval low": (10.28 - 13.4) / 0.5}, rel=1e-12)
+        "fig09a chaos interval low 1.81": 2.0, "fig09a chaos interval high 2.84": -3.0,
+        "fig09a P2 onset low 1.63": 3.0,
+        "fig11a P1 interval low 0": 0.0, "fig11a P1 interval high 3.72": -5.2,
+        "fig11a chaos interval low 13.4": (10.28 - 13.4) / 0.5}, rel=1e-12)
 
 
 def test_the_score_is_the_mean_squared_error_clipped_at_the_cap():
@@ -55,9 +55,12 @@ def test_the_score_is_the_mean_squared_error_clipped_at_the_cap():
     assert np.isnan(score(ROWS, ["fig13"], SCALES, cap=3.0))
 
 
-def test_every_named_conflict_is_a_number_of_the_paper():
-    ids = {number_id(vars(s), b) for s in PAPER_STATEMENTS
-           for b in ("low", "high") if getattr(s, b) is not None}
+def test_every_number_of_the_paper_has_its_own_name_and_every_conflict_is_one():
+    named = [number_id({**vars(s), "paper_low": s.low, "paper_high": s.high}, b)
+             for s in PAPER_STATEMENTS for b in ("low", "high") if getattr(s, b) is not None]
+    ids = set(named)
+    # Fig. 13a states two chaos intervals: their numbers must not share a name
+    assert len(ids) == len(named)
     for a, b, why in CONFLICTS:
         assert a in ids and b in ids and why
 

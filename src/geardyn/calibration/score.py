@@ -21,7 +21,7 @@ from ..sweepable import PARAMETERS
 BOUNDS = {"interval": ("low", "high"), "onset": ("low",), "jump": ("low", "high")}
 
 CONFLICTS = (
-    ("fig09c chaos interval low", "fig13a chaos interval high",
+    ("fig09c chaos interval low 2.42", "fig13a chaos interval high 0.43",
      "Fig. 9c puts Omega = 2.4 at mu0 = 0.09 before the chaotic window (from 2.42); Fig. 13a "
      "reports chaos at Omega = 2.4 for mu0 up to 0.43 (zeta = 0.05 in both)"),
 )
@@ -29,9 +29,10 @@ CONFLICTS = (
 
 
 def number_id(row: Mapping, bound: str) -> str:
-    """The name of one paper number, e.g. 'fig09c chaos interval low', 'fig09a jump low'."""
+    """The name of one paper number, e.g. 'fig09c chaos interval low 2.42',
+    'fig09a jump low 0.79' (with its value: Fig. 13a states two chaos intervals)."""
     regime = f"{row['regime']} " if row["regime"] else ""
-    return f"{row['figure']}{row['panel']} {regime}{row['kind']} {bound}"
+    return f"{row['figure']}{row['panel']} {regime}{row['kind']} {bound} {float(row[f'paper_{bound}']):g}"
 
 
 def numbers(rows: Sequence[Mapping], scales: Mapping[str, float], cap: float) -> list[dict]:
