@@ -45,7 +45,7 @@ rule analyse_chunk:
     threads: 1
     resources:
         mem_mb=2000,
-        runtime=30,
+        runtime=120,
     script:
         "../scripts/analyse_chunk.py"
 
@@ -63,6 +63,8 @@ rule assemble_sweep:
         code=stage_code("assemble_sweep"),
     log:
         f"{OUT}/logs/assemble_{{sweep}}.log",
+    benchmark:
+        bench_path("assemble_{sweep}")
     threads: 1
     resources:
         mem_mb=1000,

@@ -7,8 +7,8 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from ..stage import (add_command, add_config_arguments, add_input_arguments, cli_config,
-                     cli_inputs, print_json)
+from ..commands import (add_command, add_config_arguments, add_input_arguments, cli_config,
+                        print_json)
 from .stage import (CALIBRATION, CALIBRATION_POINT, CALIBRATION_REFINE, point_name,
                     run_point)
 
@@ -58,7 +58,7 @@ def calibrate(config, out: str | Path, inputs=None, log=None) -> dict:
 
 def run_calibrate(args) -> int:
     config = cli_config(args)
-    result = calibrate(config, args.out, cli_inputs(args, "friction_table"))
+    result = calibrate(config, args.out, {"friction_table": args.friction_table} if args.friction_table else {})
     fits = result["refinement"]["fits"]
     print_json({"design_computed": result["design_computed"],
                 "fits": {n: {"score": f["best"]["score"], "default_score": f["default_score"],

@@ -21,7 +21,7 @@ from ..analysis.tables import paper_rows
 from ..dynamics.parameters import GearModel
 from ..dynamics.stage import LABELS, SWEEP_CHUNK
 from ..dynamics.sweep import assemble, by_parameter, chunk_dataset, chunk_plans, run_chains, sweep_values
-from ..stage import upstream_datasets
+from ..commands import upstream_datasets
 from .space import apply
 
 EVALUATION_SECTIONS = ("gear", "material", "operating", "lubricant", "friction", "stiffness",
