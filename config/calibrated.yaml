@@ -29,7 +29,8 @@ sweeps:
     start: 0.5
     stop: 3.5
     points: 1000
-    chunks: 8
+    chunks: 2
+    chains: 4
     overlap: 10
     directions:
     - up
@@ -43,7 +44,8 @@ sweeps:
     start: 0.5
     stop: 3.5
     points: 1000
-    chunks: 8
+    chunks: 2
+    chains: 4
     overlap: 10
     directions:
     - up
@@ -57,7 +59,8 @@ sweeps:
     start: 0.5
     stop: 3.5
     points: 1000
-    chunks: 8
+    chunks: 2
+    chains: 4
     overlap: 10
     directions:
     - up
@@ -71,7 +74,8 @@ sweeps:
     start: 0.0
     stop: 1.6e-05
     points: 1000
-    chunks: 8
+    chunks: 2
+    chains: 4
     overlap: 10
     directions:
     - up
@@ -86,7 +90,8 @@ sweeps:
     start: 0.0
     stop: 1.6e-05
     points: 1000
-    chunks: 8
+    chunks: 2
+    chains: 4
     overlap: 10
     directions:
     - up
@@ -101,7 +106,8 @@ sweeps:
     start: 0.0
     stop: 1.6e-05
     points: 1000
-    chunks: 8
+    chunks: 2
+    chains: 4
     overlap: 10
     directions:
     - up
@@ -116,7 +122,8 @@ sweeps:
     start: 0.0
     stop: 1.0
     points: 1000
-    chunks: 8
+    chunks: 2
+    chains: 4
     overlap: 10
     directions:
     - up
@@ -131,7 +138,8 @@ sweeps:
     start: 0.0
     stop: 1.0
     points: 1000
-    chunks: 8
+    chunks: 2
+    chains: 4
     overlap: 10
     directions:
     - up
@@ -146,7 +154,8 @@ sweeps:
     start: 0.0
     stop: 1.0
     points: 1000
-    chunks: 8
+    chunks: 2
+    chains: 4
     overlap: 10
     directions:
     - up
@@ -265,6 +274,92 @@ model_variants:
     - dynamics.supports.pinion.stiffness_x=1.0e+8
     - dynamics.supports.gear.stiffness_x=1.0e+8
     - dynamics.mesh_stiffness.friction_dependent=true
+maps:
+  speed_friction:
+    inner:
+      parameter: omega
+      start: 0.5
+      stop: 3.5
+      points: 200
+      chunks: 2
+      overlap: 10
+      directions:
+      - up
+      - down
+      chains: 1
+    outer:
+      parameter: friction_coefficient
+      start: 0.0
+      stop: 0.1
+      points: 100
+      blocks: 10
+    extend_record:
+    - 1000
+    set: {}
+  speed_friction_wide:
+    inner:
+      parameter: omega
+      start: 0.5
+      stop: 3.5
+      points: 200
+      chunks: 2
+      overlap: 10
+      directions:
+      - up
+      - down
+      chains: 1
+    outer:
+      parameter: friction_coefficient
+      start: 0.0
+      stop: 1.0
+      points: 100
+      blocks: 10
+    extend_record:
+    - 1000
+    set: {}
+  speed_backlash:
+    inner:
+      parameter: omega
+      start: 0.5
+      stop: 3.5
+      points: 200
+      chunks: 2
+      overlap: 10
+      directions:
+      - up
+      - down
+      chains: 1
+    outer:
+      parameter: half_backlash
+      start: 0.0
+      stop: 4.0e-05
+      points: 100
+      blocks: 10
+    extend_record:
+    - 1000
+    set: {}
+  friction_damping:
+    inner:
+      parameter: friction_coefficient
+      start: 0.0
+      stop: 1.0
+      points: 200
+      chunks: 2
+      overlap: 10
+      directions:
+      - up
+      - down
+      chains: 1
+    outer:
+      parameter: mesh_damping_ratio
+      start: 0.02
+      stop: 0.12
+      points: 100
+      blocks: 10
+    set:
+      omega: 2.4
+    extend_record:
+    - 1000
 calibration:
   design_points: 32
   coarse:

@@ -38,8 +38,10 @@ def evaluation_config(config: Mapping, overrides: Sequence[str], resolution: Map
     calibration sweeps at the given resolution, its solver periods and record extension."""
     cal = config["calibration"]
     base = {k: config[k] for k in EVALUATION_SECTIONS if k in config}
+    # the resolution's sub-ranges are its chunks, one chain each (not the study's split)
     base["sweeps"] = {s: {**config["sweeps"][s], "points": resolution["points"],
-                          "chunks": resolution["chunks"], "overlap": resolution["overlap"]}
+                          "chunks": resolution["chunks"], "chains": 1,
+                          "overlap": resolution["overlap"]}
                       for s in cal["sweeps"]}
     base["cases"] = {}
     base["solver"] = {**config["solver"], "transient_periods": resolution["transient_periods"],
