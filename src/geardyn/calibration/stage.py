@@ -151,7 +151,7 @@ def run_report(config, inputs, outputs, *, log=None, **_):
         Path(outputs["calibrated"]).write_text(text, encoding="utf-8")
         axes = most_influential(sens, f"score_{cal['calibrated_fit']}", parameters(cfg))
         landscape_figure(rows, list(cal["fits"]), axes, [outputs["pdf"], outputs["png"]],
-                         cfg.get("figures"))
+                         cfg.get("figures"), log_axes={p.name for p in parameters(cfg) if p.log})
     if log:
         for name, fit in refinement["fits"].items():
             log.info("fit %s: %s", name, ", ".join(f"{k}={v}" for k, v in fit["best"]["values"].items()))

@@ -13,7 +13,8 @@ from .common import figure_style, panel_label, save_figure
 
 
 def landscape_figure(rows: Sequence[Mapping], fits: Sequence[str], axes_names: Sequence[str],
-                     paths: Iterable[str], figures: Mapping | None = None) -> None:
+                     paths: Iterable[str], figures: Mapping | None = None,
+                     log_axes: Iterable[str] = ()) -> None:
     """One panel per fit: design points (circles, colour = log10 score) on the plane of
     ``axes_names`` (parameter values as in the config; with one name, against the score),
     refinement points (small dots) and the fit's best point (star)."""
@@ -37,6 +38,10 @@ def landscape_figure(rows: Sequence[Mapping], fits: Sequence[str], axes_names: S
                 fig.colorbar(sc, ax=ax, label=f"log10 score ({fit})")
             ax.set_xlabel(x_name)
             ax.set_ylabel(y_name)
+            if x_name in log_axes:
+                ax.set_xscale("log")
+            if y_name in log_axes:
+                ax.set_yscale("log")
             panel_label(ax, "abcdefgh"[k])
             ax.set_title(f"fit {fit}", loc="right")
         save_figure(fig, paths)
