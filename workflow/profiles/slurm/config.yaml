@@ -66,6 +66,7 @@ groups:
   trajectory: trajectories
   assemble_sweep: assemblies
   map_tile: map_tiles
+  calibration_point: calibration_points
 group-components:
   sweep_chunks: 6
   chunk_analyses: 2
@@ -74,6 +75,9 @@ group-components:
   # target maps only (docs/slurm.md, "Maps"): a paper-config tile (10 rows x 100 values x
   # 2 directions, integrated and labelled) takes 16-26 s CPU, so 10 tiles make a job of minutes
   map_tiles: 10
+  # target calibration only (docs/calibration.md): a paper-config design point takes
+  # 5-10 s CPU, so 8 points make a job of about a minute
+  calibration_points: 8
 
 # Per rule: cpus_per_task equals the rule's `threads`; runtime (min) is per job and adds up
 # inside a group (8 chunks -> -t 8 x runtime); mem_mb (MB) is the per-job peak (a group
@@ -100,3 +104,6 @@ set-resources:
   fig06: {runtime: 5, mem_mb: 1000, cpus_per_task: 1}
   fig08: {runtime: 5, mem_mb: 1000, cpus_per_task: 1}
   archive: {runtime: 30, mem_mb: 1000, cpus_per_task: 1}
+  calibration_point: {runtime: 10, mem_mb: 1500, cpus_per_task: 1}
+  calibration_refine: {runtime: 120, mem_mb: 2000, cpus_per_task: 1}
+  calibration_report: {runtime: 10, mem_mb: 1000, cpus_per_task: 1}
