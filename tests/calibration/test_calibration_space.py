@@ -80,7 +80,8 @@ def test_the_design_is_a_pure_function_of_the_seed(config):
      "calibration.parameters.support_damping"),
     (lambda c: c["calibration"]["parameters"]["mesh_damping_mass"]["choices"].update(
         bad=["dynamics.mesh_damping_mass=heavy"]), "calibration.parameters.mesh_damping_mass"),
-    (lambda c: c["calibration"].update(parameters={"m": c["calibration"]["parameters"]["mesh_damping_mass"]}),
+    (lambda c: c["calibration"].update(
+        parameters={"m": c["calibration"]["parameters"]["mesh_damping_mass"]}),
      "calibration.parameters"),
 ])
 def test_an_unusable_calibration_section_is_a_one_line_error_naming_the_key(config, edit, key):

@@ -58,7 +58,8 @@ def calibrate(config, out: str | Path, inputs=None, log=None) -> dict:
 
 def run_calibrate(args) -> int:
     config = cli_config(args)
-    result = calibrate(config, args.out, {"friction_table": args.friction_table} if args.friction_table else {})
+    given = {"friction_table": args.friction_table} if args.friction_table else {}
+    result = calibrate(config, args.out, given)
     fits = result["refinement"]["fits"]
     print_json({"design_computed": result["design_computed"],
                 "fits": {n: {"score": f["best"]["score"], "default_score": f["default_score"],

@@ -20,7 +20,8 @@ from ..analysis.record_extension import analyse_chunk, with_indicators
 from ..analysis.tables import paper_rows
 from ..dynamics.parameters import GearModel
 from ..dynamics.stage import LABELS, SWEEP_CHUNK
-from ..dynamics.sweep import assemble, by_parameter, chunk_dataset, chunk_plans, run_chains, sweep_values
+from ..dynamics.sweep import (assemble, by_parameter, chunk_dataset, chunk_plans, run_chains,
+                              sweep_values)
 from ..commands import upstream_datasets
 from .space import apply
 

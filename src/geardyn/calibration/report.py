@@ -22,7 +22,8 @@ def _values(params, unit) -> dict:
     return {k: (v if isinstance(v, str) else float(v)) for k, v in point_values(params, unit).items()}
 
 
-def calibration_rows(config: Mapping, design_evals: Sequence[Mapping], refinement: Mapping) -> list[dict]:
+def calibration_rows(config: Mapping, design_evals: Sequence[Mapping],
+                     refinement: Mapping) -> list[dict]:
     """Rows of ``calibration.csv``: the default model (fine sweeps), every design point
     (coarse) and every refinement evaluation (fine), with parameter values and scores."""
     params = parameters(config)
