@@ -76,7 +76,7 @@ group-components:
   # 2 directions, integrated and labelled) takes 16-26 s CPU, so 10 tiles make a job of minutes
   map_tiles: 10
   # target calibration only (docs/calibration.md): a paper-config design point takes
-  # 5-10 s CPU, so 8 points make a job of about a minute
+  # 3-12 s CPU, so 8 points make a job of about a minute
   calibration_points: 8
 
 # Per rule: cpus_per_task equals the rule's `threads`; runtime (min) is per job and adds up
