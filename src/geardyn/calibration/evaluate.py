@@ -20,7 +20,8 @@ from ..analysis.record_extension import analyse_chunk, with_indicators
 from ..analysis.tables import paper_rows
 from ..dynamics.parameters import GearModel
 from ..dynamics.stage import LABELS, SWEEP_CHUNK
-from ..dynamics.sweep import assemble, by_parameter, chunk_dataset, chunk_plans, run_chains, sweep_values
+from ..dynamics.sweep import (assemble, by_parameter, chunk_dataset, chunk_plans, run_chains,
+                              sweep_values)
 from ..commands import upstream_datasets
 from .space import apply
 
@@ -38,8 +39,10 @@ def evaluation_config(config: Mapping, overrides: Sequence[str], resolution: Map
     calibration sweeps at the given resolution, its solver periods and record extension."""
     cal = config["calibration"]
     base = {k: config[k] for k in EVALUATION_SECTIONS if k in config}
+    # the resolution's sub-ranges are its chunks, one chain each (not the study's split)
     base["sweeps"] = {s: {**config["sweeps"][s], "points": resolution["points"],
-                          "chunks": resolution["chunks"], "overlap": resolution["overlap"]}
+                          "chunks": resolution["chunks"], "chains": 1,
+                          "overlap": resolution["overlap"]}
                       for s in cal["sweeps"]}
     base["cases"] = {}
     base["solver"] = {**config["solver"], "transient_periods": resolution["transient_periods"],
