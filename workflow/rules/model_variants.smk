@@ -16,9 +16,9 @@ for _v in VARIANTS if not VARIANT_SWEEPS_MISSING else ():
         sys.exit(f"Error: model variant {_v}: {_exc}")
 
 
-def variant_sweep_files(variant):
-    return [stage_output("model_variant", "variant_sweep").format(variant=variant, sweep=s)
-            for s in VARIANT_SWEEPS]
+# one file per study sweep and variant ("{variant}": the wildcard of rule model_variant)
+VARIANT_SWEEP_FILES = {v: [stage_output("model_variant", "variant_sweep").format(variant=v, sweep=s)
+                           for s in VARIANT_SWEEPS] for v in [*VARIANTS, "{variant}"]}
 
 
 if not VARIANT_SWEEPS_MISSING:
@@ -29,7 +29,7 @@ if not VARIANT_SWEEPS_MISSING:
         input:
             unpack(stage_inputs("model_variant")),
         output:
-            variant_sweep=variant_sweep_files("{variant}"),
+            variant_sweep=VARIANT_SWEEP_FILES["{variant}"],
         params:
             config=stage_config("model_variant"),
             code=stage_code("model_variant"),
@@ -49,7 +49,7 @@ if not VARIANT_SWEEPS_MISSING:
         message:
             "Model variants against the paper: table and figure"
         input:
-            variant_sweeps=[f for v in VARIANTS for f in variant_sweep_files(v)],
+            variant_sweeps=[f for v in VARIANTS for f in VARIANT_SWEEP_FILES[v]],
         output:
             variants_table=stage_output("model_variants_table", "variants_table"),
             variants_pdf=stage_output("model_variants_table", "variants_pdf"),
