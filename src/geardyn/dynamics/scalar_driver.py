@@ -32,18 +32,19 @@ STATUS_OK, STATUS_NONFINITE, STATUS_BOUND = 0, 1, 2
 STATUS_MEANINGS = "ok diverged_non_finite diverged_bound_exceeded"
 
 
-def kernel_model(name, module, params, tangent0, step, rescaled):
+def kernel_model(name, module, params, tangent0, step, normalised):
     """The marker instance of a kernel model for :func:`drive_block` / :func:`drive_parallel`.
 
     Its class (``name`` in ``module``, where it must be bound to that name so cached
     specialisations find it) carries the model's jitted parts, with these signatures:
     ``params(kind, par, b)`` → constants of trajectory b; ``tangent0(kind)`` → the
     initial tangent vector (a tuple; its length is the model's); ``step(kind, y, v,
-    tangent, locate, tab, i, h, p, b)`` → (y, v) after grid step i; ``rescaled(kind, v,
-    w)`` → v·w.  Tables hold k̄ and b̄_h in the columns of :mod:`.tables`."""
+    tangent, locate, tab, i, h, p, b)`` → (y, v) after grid step i; ``normalised(kind,
+    v)`` → (‖v‖, v/‖v‖), written out per component (a loop over a tuple would keep the
+    loop-carried v in memory).  Tables hold k̄ and b̄_h in the columns of :mod:`.tables`."""
     cls = namedtuple(name, (), module=module)
     cls.params, cls.tangent0 = staticmethod(params), staticmethod(tangent0)
-    cls.step, cls.rescaled = staticmethod(step), staticmethod(rescaled)
+    cls.step, cls.normalised = staticmethod(step), staticmethod(normalised)
     return cls
 
 
@@ -59,7 +60,7 @@ def _model_step(kind, y, v, tangent, locate, tab, i, h, p, b):
     raise NotImplementedError
 
 
-def _model_rescaled(kind, v, w):
+def _model_normalised(kind, v):
     raise NotImplementedError
 
 
@@ -85,10 +86,10 @@ def _ov_step(kind, y, v, tangent, locate, tab, i, h, p, b):
         return kind.instance_class.step
 
 
-@overload(_model_rescaled, inline="always")
-def _ov_rescaled(kind, v, w):
+@overload(_model_normalised, inline="always")
+def _ov_normalised(kind, v):
     if _is_model(kind):
-        return kind.instance_class.rescaled
+        return kind.instance_class.normalised
 
 
 @nb.njit(inline="always", **_JIT)
@@ -175,13 +176,9 @@ def _integrate_one(kind, Y, tab, h, par, n_transient, n_record, locate, bound,
                         traj[b, j, k] = y[k]
                     traj_force[b, j] = f
         if tangent:  # renormalise once per period (Benettin)
-            sq = 0.0
-            for k in range(len(v)):
-                sq += v[k] ** 2
-            norm = np.sqrt(sq)
+            norm, v = _model_normalised(kind, v)
             if rec >= 0:
                 log_growth += np.log(norm)
-            v = _model_rescaled(kind, v, 1.0 / norm)
         # divergence check once per period: non-finite or beyond the bound
         status[b] = _divergence(y, bound)
         if status[b] != STATUS_OK:  # freeze: records stay NaN, the caller restarts
@@ -242,12 +239,14 @@ def _default_step(kind, y, v, tangent, locate, tab, i, h, p, b):
     return _step(y, v, tangent, locate, tab, i, h, p, b)
 
 
-def _default_rescaled(kind, v, w):
-    return (v[0] * w, v[1] * w, v[2] * w, v[3] * w, v[4] * w, v[5] * w)
+def _default_normalised(kind, v):
+    norm = np.sqrt(v[0] ** 2 + v[1] ** 2 + v[2] ** 2 + v[3] ** 2 + v[4] ** 2 + v[5] ** 2)
+    w = 1.0 / norm
+    return norm, (v[0] * w, v[1] * w, v[2] * w, v[3] * w, v[4] * w, v[5] * w)
 
 
 DefaultModel = kernel_model("DefaultModel", __name__, _default_params, _default_tangent0,
-                            _default_step, _default_rescaled)
+                            _default_step, _default_normalised)
 DEFAULT = DefaultModel()
 
 

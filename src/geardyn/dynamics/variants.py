@@ -220,14 +220,17 @@ def _variant_step(kind, y, v, tangent, locate, tab, i, h, p, b):
     return _step(y, v, tangent, locate, h, tab[b, i], p)
 
 
-def _variant_rescaled(kind, v, w):
-    return (v[0] * w, v[1] * w, v[2] * w, v[3] * w, v[4] * w, v[5] * w, v[6] * w,
-            v[7] * w, v[8] * w, v[9] * w)
+def _variant_normalised(kind, v):
+    norm = np.sqrt(v[0] ** 2 + v[1] ** 2 + v[2] ** 2 + v[3] ** 2 + v[4] ** 2 + v[5] ** 2
+                   + v[6] ** 2 + v[7] ** 2 + v[8] ** 2 + v[9] ** 2)
+    w = 1.0 / norm
+    return norm, (v[0] * w, v[1] * w, v[2] * w, v[3] * w, v[4] * w, v[5] * w, v[6] * w,
+                  v[7] * w, v[8] * w, v[9] * w)
 
 
 # the time loop, block and threaded drivers are the default kernel's (scalar_driver)
 VariantModel = kernel_model("VariantModel", __name__, _variant_params, _variant_tangent0,
-                            _variant_step, _variant_rescaled)
+                            _variant_step, _variant_normalised)
 VARIANT = VariantModel()
 
 
