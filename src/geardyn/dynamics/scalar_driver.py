@@ -13,6 +13,7 @@ compiles (and caches) one specialisation of the loop per model type.
 
 from __future__ import annotations
 
+import functools
 from collections import namedtuple
 
 import numba as nb
@@ -31,18 +32,19 @@ STATUS_OK, STATUS_NONFINITE, STATUS_BOUND = 0, 1, 2
 STATUS_MEANINGS = "ok diverged_non_finite diverged_bound_exceeded"
 
 
-def kernel_model(name, module, params, tangent0, step, rescaled):
+def kernel_model(name, module, params, tangent0, step, normalised):
     """The marker instance of a kernel model for :func:`drive_block` / :func:`drive_parallel`.
 
     Its class (``name`` in ``module``, where it must be bound to that name so cached
     specialisations find it) carries the model's jitted parts, with these signatures:
     ``params(kind, par, b)`` → constants of trajectory b; ``tangent0(kind)`` → the
     initial tangent vector (a tuple; its length is the model's); ``step(kind, y, v,
-    tangent, locate, tab, i, h, p, b)`` → (y, v) after grid step i; ``rescaled(kind, v,
-    w)`` → v·w.  Tables hold k̄ and b̄_h in the columns of :mod:`.tables`."""
+    tangent, locate, tab, i, h, p, b)`` → (y, v) after grid step i; ``normalised(kind,
+    v)`` → (‖v‖, v/‖v‖), written out per component (a loop over a tuple would keep the
+    loop-carried v in memory).  Tables hold k̄ and b̄_h in the columns of :mod:`.tables`."""
     cls = namedtuple(name, (), module=module)
     cls.params, cls.tangent0 = staticmethod(params), staticmethod(tangent0)
-    cls.step, cls.rescaled = staticmethod(step), staticmethod(rescaled)
+    cls.step, cls.normalised = staticmethod(step), staticmethod(normalised)
     return cls
 
 
@@ -58,7 +60,7 @@ def _model_step(kind, y, v, tangent, locate, tab, i, h, p, b):
     raise NotImplementedError
 
 
-def _model_rescaled(kind, v, w):
+def _model_normalised(kind, v):
     raise NotImplementedError
 
 
@@ -84,10 +86,10 @@ def _ov_step(kind, y, v, tangent, locate, tab, i, h, p, b):
         return kind.instance_class.step
 
 
-@overload(_model_rescaled, inline="always")
-def _ov_rescaled(kind, v, w):
+@overload(_model_normalised, inline="always")
+def _ov_normalised(kind, v):
     if _is_model(kind):
-        return kind.instance_class.rescaled
+        return kind.instance_class.normalised
 
 
 @nb.njit(inline="always", **_JIT)
@@ -118,6 +120,19 @@ def _freeze(b, rec, n_record, tangent, Y, poincare, stats, lle):
         lle[b] = np.nan
 
 
+@nb.njit(inline="always", **_JIT)
+def _record_section(y, b, rec, n_steps, record_traj, tab, p, poincare, traj, traj_force):
+    """Record period ``rec`` begins: its Poincaré point (φ = 0) and, with ``record_traj``,
+    the first trajectory point of the period."""
+    for k in range(10):
+        poincare[b, rec, k] = y[k]
+    if record_traj:
+        j = rec * n_steps
+        for k in range(10):
+            traj[b, j, k] = y[k]
+        traj_force[b, j] = _force(y, _node(tab, 0, 0, b), p)
+
+
 @nb.njit(**_JIT)
 def _integrate_one(kind, Y, tab, h, par, n_transient, n_record, locate, bound,
                    poincare, stats, status, traj, traj_force, lle, b):
@@ -135,13 +150,8 @@ def _integrate_one(kind, Y, tab, h, par, n_transient, n_record, locate, bound,
     for period in range(n_transient + n_record):
         rec = period - n_transient
         if rec >= 0:
-            for k in range(10):
-                poincare[b, rec, k] = y[k]
-            if record_traj:
-                j = rec * n_steps
-                for k in range(10):
-                    traj[b, j, k] = y[k]
-                traj_force[b, j] = _force(y, _node(tab, 0, 0, b), p)
+            _record_section(y, b, rec, n_steps, record_traj, tab, p, poincare, traj,
+                            traj_force)
         for i in range(n_steps):
             hi = h[b, i]
             y, v = _model_step(kind, y, v, tangent, locate, tab, i, hi, p, b)
@@ -166,13 +176,9 @@ def _integrate_one(kind, Y, tab, h, par, n_transient, n_record, locate, bound,
                         traj[b, j, k] = y[k]
                     traj_force[b, j] = f
         if tangent:  # renormalise once per period (Benettin)
-            sq = 0.0
-            for k in range(len(v)):
-                sq += v[k] ** 2
-            norm = np.sqrt(sq)
+            norm, v = _model_normalised(kind, v)
             if rec >= 0:
                 log_growth += np.log(norm)
-            v = _model_rescaled(kind, v, 1.0 / norm)
         # divergence check once per period: non-finite or beyond the bound
         status[b] = _divergence(y, bound)
         if status[b] != STATUS_OK:  # freeze: records stay NaN, the caller restarts
@@ -190,7 +196,18 @@ def _integrate_one(kind, Y, tab, h, par, n_transient, n_record, locate, bound,
 @nb.njit(**_JIT)
 def drive_block(kind, Y, tab, h, par, n_transient, n_record, locate, bound,
                 poincare, stats, status, traj, traj_force, lle, b0, b1):
-    """Trajectories b0 ≤ b < b1 of model ``kind``, one after the other, in one thread."""
+    """Advance trajectories b0 ≤ b < b1 of model ``kind``, one after the other, in one
+    thread.
+
+    Y : (B, 10) state, updated in place.  tab : (B, N, 3, Q) phase tables.  h : (B, N)
+    step lengths in τ.  par : (B, P) constants.  poincare : (B, n_record, 10) out.
+    stats : (B, N_STATS) out.  status : (B,) int8 out.  traj : (B, T, 10) with
+    T = n_record·N + 1, or T = 0; traj_force : (B, T).  lle : (B,) out, or size 0: the
+    largest Lyapunov exponent of the coupled δ-subsystem per mesh period over the recorded
+    periods, from a tangent vector renormalised every period (Benettin).  A diverged
+    trajectory is frozen (state zeroed, NaN records) at the end of the period it
+    diverged in.
+    """
     for b in range(b0, b1):
         _integrate_one(kind, Y, tab, h, par, n_transient, n_record, locate, bound,
                        poincare, stats, status, traj, traj_force, lle, b)
@@ -222,37 +239,20 @@ def _default_step(kind, y, v, tangent, locate, tab, i, h, p, b):
     return _step(y, v, tangent, locate, tab, i, h, p, b)
 
 
-def _default_rescaled(kind, v, w):
-    return (v[0] * w, v[1] * w, v[2] * w, v[3] * w, v[4] * w, v[5] * w)
+def _default_normalised(kind, v):
+    norm = np.sqrt(v[0] ** 2 + v[1] ** 2 + v[2] ** 2 + v[3] ** 2 + v[4] ** 2 + v[5] ** 2)
+    w = 1.0 / norm
+    return norm, (v[0] * w, v[1] * w, v[2] * w, v[3] * w, v[4] * w, v[5] * w)
 
 
 DefaultModel = kernel_model("DefaultModel", __name__, _default_params, _default_tangent0,
-                            _default_step, _default_rescaled)
+                            _default_step, _default_normalised)
 DEFAULT = DefaultModel()
 
 
-def integrate_block(Y, tab, h, par, n_transient, n_record, locate, bound,
-                    poincare, stats, status, traj, traj_force, lle, b0, b1):
-    """Advance trajectories b0 ≤ b < b1 of eq. (37), one after the other, in one thread.
-
-    Y : (B, 10) state, updated in place.  tab : (B, N, 3, Q) phase tables.  h : (B, N)
-    step lengths in τ.  par : (B, 16) constants.  poincare : (B, n_record, 10) out.
-    stats : (B, N_STATS) out.  status : (B,) int8 out.  traj : (B, T, 10) with
-    T = n_record·N + 1, or T = 0; traj_force : (B, T).  lle : (B,) out, or size 0: the
-    largest Lyapunov exponent of the coupled δ-subsystem per mesh period over the recorded
-    periods, from a tangent vector renormalised every period (Benettin).  A diverged
-    trajectory is frozen (state zeroed, NaN records) at the end of the period it
-    diverged in.
-    """
-    drive_block(DEFAULT, Y, tab, h, par, n_transient, n_record, locate, bound,
-                poincare, stats, status, traj, traj_force, lle, b0, b1)
-
-
-def integrate_parallel(Y, tab, h, par, n_transient, n_record, locate, bound,
-                       poincare, stats, status, traj, traj_force, lle, block):
-    """:func:`integrate_block` over blocks of ``block`` trajectories in parallel threads."""
-    drive_parallel(DEFAULT, Y, tab, h, par, n_transient, n_record, locate, bound,
-                   poincare, stats, status, traj, traj_force, lle, block)
+# eq. (37): (Y, tab, h, par (B, 16), ..., b0, b1) as drive_block, and (..., block)
+integrate_block = functools.partial(drive_block, DEFAULT)
+integrate_parallel = functools.partial(drive_parallel, DEFAULT)
 
 
 def allocate_outputs(n_batch: int, n_record: int, n_steps: int, record_trajectory: bool,

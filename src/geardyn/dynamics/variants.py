@@ -23,6 +23,8 @@ loop and drivers of :mod:`.scalar_driver` (this module supplies the grid step).
 
 from __future__ import annotations
 
+import functools
+
 import numba as nb
 import numpy as np
 
@@ -218,30 +220,24 @@ def _variant_step(kind, y, v, tangent, locate, tab, i, h, p, b):
     return _step(y, v, tangent, locate, h, tab[b, i], p)
 
 
-def _variant_rescaled(kind, v, w):
-    return (v[0] * w, v[1] * w, v[2] * w, v[3] * w, v[4] * w, v[5] * w, v[6] * w,
-            v[7] * w, v[8] * w, v[9] * w)
+def _variant_normalised(kind, v):
+    norm = np.sqrt(v[0] ** 2 + v[1] ** 2 + v[2] ** 2 + v[3] ** 2 + v[4] ** 2 + v[5] ** 2
+                   + v[6] ** 2 + v[7] ** 2 + v[8] ** 2 + v[9] ** 2)
+    w = 1.0 / norm
+    return norm, (v[0] * w, v[1] * w, v[2] * w, v[3] * w, v[4] * w, v[5] * w, v[6] * w,
+                  v[7] * w, v[8] * w, v[9] * w)
 
 
 # the time loop, block and threaded drivers are the default kernel's (scalar_driver)
 VariantModel = kernel_model("VariantModel", __name__, _variant_params, _variant_tangent0,
-                            _variant_step, _variant_rescaled)
+                            _variant_step, _variant_normalised)
 VARIANT = VariantModel()
 
 
-def integrate_block(Y, tab, h, par, n_transient, n_record, locate, bound,
-                    poincare, stats, status, traj, traj_force, lle, b0, b1):
-    """As :func:`.kernel.integrate_block`, with ``tab`` (B, N, 3, N_VARIANT_QUANTITIES)
-    and ``par`` (B, N_PARAMS) of :func:`parameter_vector`."""
-    drive_block(VARIANT, Y, tab, h, par, n_transient, n_record, locate, bound,
-                poincare, stats, status, traj, traj_force, lle, b0, b1)
-
-
-def integrate_parallel(Y, tab, h, par, n_transient, n_record, locate, bound,
-                       poincare, stats, status, traj, traj_force, lle, block):
-    """:func:`integrate_block` over blocks of ``block`` trajectories in parallel threads."""
-    drive_parallel(VARIANT, Y, tab, h, par, n_transient, n_record, locate, bound,
-                   poincare, stats, status, traj, traj_force, lle, block)
+# as kernel.integrate_block / integrate_parallel, with tab (B, N, 3, N_VARIANT_QUANTITIES)
+# and par (B, N_PARAMS) of parameter_vector
+integrate_block = functools.partial(drive_block, VARIANT)
+integrate_parallel = functools.partial(drive_parallel, VARIANT)
 
 
 def right_hand_side(y, row, s, par):
