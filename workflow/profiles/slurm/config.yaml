@@ -73,7 +73,7 @@ group-components:
   trajectories: 12
   assemblies: 9
   # target maps only (docs/slurm.md, "Maps"): a paper-config tile (10 rows x 100 values x
-  # 2 directions, integrated and labelled) takes 16-26 s CPU, so 10 tiles make a job of minutes
+  # 2 directions, integrated and labelled) takes 8-80 s CPU, so 10 tiles make a job of minutes
   map_tiles: 10
   # target calibration only (docs/calibration.md): a paper-config design point takes
   # 3-12 s CPU, so 8 points make a job of about a minute
@@ -93,7 +93,7 @@ set-resources:
   sweep_chunk: {runtime: 5, mem_mb: 1000, cpus_per_task: 1}
   analyse_chunk: {runtime: 120, mem_mb: 2000, cpus_per_task: 1}
   assemble_sweep: {runtime: 2, mem_mb: 1000, cpus_per_task: 1}
-  map_tile: {runtime: 10, mem_mb: 1500, cpus_per_task: 1}
+  map_tile: {runtime: 15, mem_mb: 1500, cpus_per_task: 1}
   assemble_map: {runtime: 5, mem_mb: 2000, cpus_per_task: 1}
   trajectory: {runtime: 2, mem_mb: 1000, cpus_per_task: 1}
   mesh_stiffness: {runtime: 10, mem_mb: 1000, cpus_per_task: 1}
