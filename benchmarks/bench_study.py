@@ -82,9 +82,11 @@ def _warm(tree: Path, config: Path) -> None:
     if not sweeps:
         return
     name = next(iter(sweeps))
+    # one chain: a config's chains per chunk need that many values (older trees lack the key)
+    chains = ["--set", f"sweeps.{name}.chains=1"] if "chains" in sweeps[name] else []
     with tempfile.TemporaryDirectory() as tmp:
         subprocess.run([sys.executable, "-m", "geardyn.cli", "sweep", "--config", str(config),
-                        "--sweep", name, "--set", f"sweeps.{name}.points=2",
+                        "--sweep", name, "--set", f"sweeps.{name}.points=2", *chains,
                         "--set", f"sweeps.{name}.chunks=1", "--set", "solver.transient_periods=1",
                         "--set", "solver.recorded_periods=30", "--out", f"{tmp}/warm.nc"],
                        env=_env(tree), check=True, stdout=subprocess.DEVNULL, cwd=tree)
