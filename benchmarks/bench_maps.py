@@ -24,7 +24,7 @@ from geardyn.config import load_config
 from geardyn.maps.compute import row_config
 from geardyn.maps.stage import MAP_TILE
 from geardyn.dynamics.sweep import sweep_chunk
-from geardyn.stage import upstream_datasets
+from geardyn.commands import upstream_datasets
 
 from harness import append_results  # noqa: E402
 
