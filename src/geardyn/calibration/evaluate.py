@@ -3,10 +3,10 @@ stated resolution, integrated in-process and labelled by :mod:`geardyn.analysis`
 to the rows of ``regimes_vs_paper.csv`` (our boundary beside each paper statement).
 
 The sweeps of one swept parameter (the three μ0 of Fig. 9, ...) are cut into
-``chunks`` sub-ranges (:func:`geardyn.dynamics.sweep.chunk_plans`, with a warm-up
-``overlap``) and every chain of them — sweeps × directions × sub-ranges — advances in
-one :func:`~geardyn.dynamics.sweep.run_chains` call, one base model per chain, so the
-batch fills the kernel's SIMD lanes.
+``chunks`` sub-ranges (one chain each, with a warm-up ``overlap``) and every chain of them
+— sweeps × directions × sub-ranges — advances in one
+:func:`geardyn.dynamics.sweep.run_chunks` batch, so the batch fills the kernel's SIMD
+lanes.
 """
 
 from __future__ import annotations
@@ -20,8 +20,7 @@ from ..analysis.record_extension import analyse_chunk, with_indicators
 from ..analysis.tables import paper_rows
 from ..dynamics.parameters import GearModel
 from ..dynamics.stage import LABELS, SWEEP_CHUNK
-from ..dynamics.sweep import (assemble, by_parameter, chunk_dataset, chunk_plans, run_chains,
-                              sweep_values)
+from ..dynamics.sweep import ChunkJob, assemble, by_parameter, run_chunks
 from ..commands import upstream_datasets
 from .space import apply
 
@@ -77,24 +76,13 @@ def labelled_sweeps(cfg: Mapping, friction_table=None) -> list:
     for name, sweep in cfg["sweeps"].items():
         by_param.setdefault(sweep["parameter"], []).append(name)
     out = {}
-    for parameter, names in by_param.items():
-        jobs, bases, chains = [], [], []
-        for name in names:
-            sweep = cfg["sweeps"][name]
-            values = sweep_values(sweep)
-            base = model.with_scalars(sweep.get("set", {}))
-            for k in range(sweep["chunks"]):
-                i0, i1, directions, plans = chunk_plans(sweep, k)
-                jobs.append((name, base, (i0, i1), directions, plans, len(chains)))
-                for plan in plans:
-                    bases.append(base)
-                    chains.append([values[i] for i in plan.indices])
-        results = run_chains(bases, parameter, chains, cfg["solver"])
+    for names in by_param.values():
+        jobs = [ChunkJob(model.with_scalars(cfg["sweeps"][name].get("set", {})), name,
+                         cfg["sweeps"][name], k)
+                for name in names for k in range(cfg["sweeps"][name]["chunks"])]
         pieces: dict[str, list] = {}
-        for name, base, owned, directions, plans, first in jobs:
-            pieces.setdefault(name, []).append(chunk_dataset(
-                base, cfg["sweeps"][name], name, owned, directions, plans,
-                results[first:first + len(plans)]))
+        for job, ds in zip(jobs, run_chunks(jobs, cfg["solver"])):
+            pieces.setdefault(job.name, []).append(ds)
         for name, parts in pieces.items():
             ds = assemble(parts)
             one = {**cfg, "sweeps": {name: cfg["sweeps"][name]}}

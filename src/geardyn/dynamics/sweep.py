@@ -187,42 +187,61 @@ def sweep_chunk(config: Mapping, name: str, chunk: int, chunks: int | None = Non
                 mesh_stiffness=None, friction_table=None) -> xr.Dataset:
     """Integrate chunk ``chunk`` of sweep ``name``; returns the chunk dataset."""
     sweep = config["sweeps"][name]
-    values = sweep_values(sweep)
-    i0, i1, directions, plans = chunk_plans(sweep, chunk, chunks)
     base = GearModel.from_config(config, mesh_stiffness, friction_table).with_scalars(
         sweep.get("set", {}))
-    chains = [[values[i] for i in plan.indices] for plan in plans]
-    results = run_chains(base, sweep["parameter"], chains, config["solver"],
-                         warm_up=[plan.warm_up for plan in plans])
-    return chunk_dataset(base, sweep, name, (i0, i1), directions, plans, results)
+    return run_chunks([ChunkJob(base, name, sweep, chunk, chunks)], config["solver"])[0]
+
+
+class ChunkJob(NamedTuple):
+    """One chunk to integrate: chunk ``chunk`` (of ``chunks``, default the sweep's) of the
+    sweep ``name`` (its config mapping ``sweep``), its values set on the model ``base``."""
+    base: GearModel
+    name: str
+    sweep: Mapping
+    chunk: int
+    chunks: int | None = None
+
+
+def run_chunks(jobs: Sequence[ChunkJob], solver: Mapping) -> list[xr.Dataset]:
+    """The chunk datasets of several chunks of one swept parameter (sweeps, map rows,
+    calibration sweeps), every chain of every chunk advanced in one :func:`run_chains`
+    batch with its warm-up; a chunk's bits do not depend on its batch mates."""
+    parameters = {job.sweep["parameter"] for job in jobs}
+    if len(parameters) != 1:
+        raise ValueError(f"chunks of one batch sweep one parameter, not {sorted(parameters)}")
+    layouts, bases, chains, warm_up = [], [], [], []
+    for job in jobs:
+        values = sweep_values(job.sweep)
+        i0, i1, directions, plans = chunk_plans(job.sweep, job.chunk, job.chunks)
+        layouts.append(((i0, i1), directions, plans, len(chains)))
+        for plan in plans:
+            bases.append(job.base)
+            chains.append([values[i] for i in plan.indices])
+            warm_up.append(plan.warm_up)
+    results = run_chains(bases, parameters.pop(), chains, solver, warm_up=warm_up)
+    return [chunk_dataset(job.base, job.sweep, job.name, owned, directions, plans,
+                          results[first:first + len(plans)])
+            for job, (owned, directions, plans, first) in zip(jobs, layouts)]
 
 
 def chunk_dataset(base: GearModel, sweep: Mapping, name: str, owned: tuple[int, int],
                   directions: Sequence[str], plans: Sequence[ChainPlan], results) -> xr.Dataset:
     """The dataset of the owned index range ``owned`` = (i0, i1) of a sweep from the
     :func:`run_chains` results of its chains (``plans``, warm-up values dropped)."""
-    values = sweep_values(sweep)
     i0, i1 = owned
-    arrays = fill_chunk(plans, results, directions, i0, i1, results[0][0][0].shape[0])
-    return _sweep_dataset(base, sweep, name, values[i0:i1], np.arange(i0, i1), directions,
-                          *arrays)
-
-
-def fill_chunk(plans, results, directions, i0: int, i1: int, n_rec: int):
-    """The owned values of a chunk's chains (``run_chains`` results of ``chunk_plans``) as
-    (direction, value) arrays: poincare, stats, status, lle, final_state."""
-    n_own = i1 - i0
-    poincare = np.full((len(directions), n_own, n_rec, 10), np.nan)
-    stats = np.full((len(directions), n_own, kernel.N_STATS), np.nan)
-    status = np.zeros((len(directions), n_own), dtype=np.int8)
-    lle = np.full((len(directions), n_own), np.nan)
-    final = np.full((len(directions), n_own, 10), np.nan)
+    n_dir, n_own, n_rec = len(directions), i1 - i0, results[0][0][0].shape[0]
+    poincare = np.full((n_dir, n_own, n_rec, 10), np.nan)
+    stats = np.full((n_dir, n_own, kernel.N_STATS), np.nan)
+    status = np.zeros((n_dir, n_own), dtype=np.int8)
+    lle = np.full((n_dir, n_own), np.nan)
+    final = np.full((n_dir, n_own, 10), np.nan)
     for plan, res in zip(plans, results):
         d, warm = directions.index(plan.direction), plan.warm_up
         for (p, s, st, ly, y), i in zip(res[warm:], plan.indices[warm:]):
             poincare[d, i - i0], stats[d, i - i0], status[d, i - i0] = p, s, st
             lle[d, i - i0], final[d, i - i0] = ly, y
-    return poincare, stats, status, lle, final
+    return _sweep_dataset(base, sweep, name, sweep_values(sweep)[i0:i1], np.arange(i0, i1),
+                          directions, poincare, stats, status, lle, final)
 
 
 def _sweep_dataset(base, sweep, name, values, index, directions, poincare, stats, status, lle,

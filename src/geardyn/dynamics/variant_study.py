@@ -24,7 +24,7 @@ from ..errors import ConfigError
 from ..analysis.record_extension import analyse_chunk, with_indicators
 from .parameters import GearModel
 from .stage import LABELS
-from .sweep import DIRECTIONS, _sweep_dataset, by_parameter, run_chains, sweep_values
+from .sweep import ChunkJob, by_parameter, run_chunks
 
 # (figure, regime, statement kind, bound) of the paper's statements the table compares
 QUANTITIES = {
@@ -61,22 +61,12 @@ def variant_config(config: Mapping, name: str) -> dict:
 def study_sweep(config: Mapping, name: str, mesh_stiffness=None,
                 friction_table=None) -> xr.Dataset:
     """Sweep ``name`` at the study resolution, integrated and labelled (regime codes)."""
-    sweep = {**config["sweeps"][name], "points": config["model_variants"]["points"]}
-    values = sweep_values(sweep)
+    # one unchunked chain per direction
+    sweep = {**config["sweeps"][name], "points": config["model_variants"]["points"],
+             "chunks": 1, "chains": 1, "overlap": 0}
     base = GearModel.from_config(config, mesh_stiffness, friction_table).with_scalars(
         sweep.get("set", {}))
-    directions = [d for d in DIRECTIONS if d in sweep["directions"]]
-    chains = [list(values) if d == "up" else list(values[::-1]) for d in directions]
-    results = run_chains(base, sweep["parameter"], chains, config["solver"])
-    fields = [np.array([r[k] for r in res]) for k in range(5) for res in results]
-    n = len(directions)
-
-    def stack(k):  # (direction, value) in increasing value order
-        arr = [fields[k * n + d] for d in range(n)]
-        return np.stack([a if d == "up" else a[::-1] for a, d in zip(arr, directions)])
-
-    ds = _sweep_dataset(base, sweep, name, values, np.arange(values.size), directions,
-                        stack(0), stack(1), stack(2).astype(np.int8), stack(3), stack(4))
+    ds = run_chunks([ChunkJob(base, name, sweep, 0)], config["solver"])[0]
     ds.attrs.update({k: sweep[k] for k in LABELS})  # the paper statements it is matched to
     cfg = {**config, "sweeps": {name: sweep}}
     # the layout of a bifurcation dataset (the paper tables read it so)

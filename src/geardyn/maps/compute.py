@@ -1,10 +1,8 @@
 """One map tile (outer block × inner chunk), integrated and labelled (docs/maps.md).
 
-A tile runs, for every row of its block, the chains of its inner chunk
-(:func:`geardyn.dynamics.sweep.chunk_plans` of the row's sweep) in one
-:func:`~geardyn.dynamics.sweep.run_chains` batch (the bits of a chain do not depend on
-its batch mates), fills each row as :func:`~geardyn.dynamics.sweep.sweep_chunk` does and
-labels it with :func:`geardyn.analysis.record_extension.analyse_chunk` (record extension
+A tile runs, for every row of its block, the chains of its inner chunk of the row's
+sweep in one :func:`geardyn.dynamics.sweep.run_chunks` batch (the bits of a chunk do not
+depend on its batch mates, so a row equals that sweep's chunk) and labels each row with :func:`geardyn.analysis.record_extension.analyse_chunk` (record extension
 ``maps.<name>.extend_record``).  Only the per-value summaries are kept (no Poincaré points).
 """
 
@@ -18,7 +16,7 @@ import xarray as xr
 
 from ..analysis.record_extension import analyse_chunk
 from ..dynamics.parameters import GearModel
-from ..dynamics.sweep import chunk_dataset, chunk_plans, run_chains, sweep_values
+from ..dynamics.sweep import ChunkJob, chunk_plans, run_chunks, sweep_values
 from ..sweepable import PARAMETERS
 from .grid import block_range, outer_values, row_sweep
 
@@ -44,25 +42,20 @@ def map_tile(config: Mapping, name: str, block: int, chunk: int, mesh_stiffness=
     outer = outer_values(spec)[j0:j1]
     rows = [row_config(config, name, o) for o in outer]
     sweep = rows[0]["sweeps"][name]
-    values = sweep_values(sweep)
-    i0, i1, directions, plans = chunk_plans(sweep, chunk)
     model = GearModel.from_config(config, mesh_stiffness, friction_table)
     bases = [model.with_scalars(r["sweeps"][name]["set"]) for r in rows]
-    chains = [[values[i] for i in p.indices] for p in plans]
-    results = run_chains([b for b in bases for _ in plans], sweep["parameter"],
-                         chains * len(rows), config["solver"],
-                         warm_up=[p.warm_up for p in plans] * len(rows))
-    n = len(plans)
+    chunks = run_chunks([ChunkJob(base, name, r["sweeps"][name], chunk)
+                         for r, base in zip(rows, bases)], config["solver"])
     out = {k: [] for k in INDICATOR_VARIABLES + SWEEP_VARIABLES}
     attrs = {}
-    for r, (cfg, base) in enumerate(zip(rows, bases)):
-        ds = chunk_dataset(base, cfg["sweeps"][name], name, (i0, i1), directions, plans,
-                           results[r * n:(r + 1) * n])
+    for cfg, ds in zip(rows, chunks):
         ind = analyse_chunk(ds, cfg, mesh_stiffness, friction_table)
         for k in out:
             src = ind if k in INDICATOR_VARIABLES else ds
             out[k].append(src[k].transpose("direction", "value").values)
             attrs[k] = dict(src[k].attrs)
+    i0, i1, directions, _ = chunk_plans(sweep, chunk)
+    values = sweep_values(sweep)
     inner, outer_p = PARAMETERS[sweep["parameter"]], PARAMETERS[spec["outer"]["parameter"]]
     tile = xr.Dataset(
         {k: (DIMS, np.stack(v, axis=1), attrs[k]) for k, v in out.items()},
