@@ -52,6 +52,59 @@ def test_agreeing_values_are_not_extended():
     assert (p["period"], p["record_periods"], p["indicators_agree"]) == (1, 200, True)
 
 
+def _weak_chaos_values(mus):
+    """Models and stored-record results of the Fig. 13b point at several μ0 (paper config)."""
+    from geardyn.dynamics.sweep import point
+
+    out = [point(load_config("config/config.yaml", WEAK_CHAOS + [f"friction.coefficient={mu}"]))
+           for mu in mus]
+    config = load_config("config/config.yaml", WEAK_CHAOS)
+    models = [m for m, _ in out]
+    stacked = [np.concatenate([getattr(r, k) for _, r in out])
+               for k in ("state", "poincare", "lle", "status")]
+    return config, models, stacked
+
+
+def _extend(config, models, stacked, lengths):
+    from geardyn.analysis import AnalysisSettings
+    from geardyn.analysis.record_extension import analyse_values
+
+    settings = AnalysisSettings.from_mapping({**config["analysis"], "extend_record": lengths})
+    return analyse_values(models, *stacked, config["solver"], settings)
+
+
+def test_extension_stops_at_the_first_length_that_agrees():
+    # μ0 = 0.40: K = 0.89 on the first 6000 periods of the continuation, below 0.8 on the
+    # first 4000 (measured with this test's setup); λ1 = 0.035 decides chaos throughout
+    config, models, stacked = _weak_chaos_values([0.40])
+    lengths = [2000, 4000, 6000, 8000, 10000]
+    (ind,), used = _extend(config, models, stacked, lengths)
+    assert used[0] == 6000 and ind.agree and ind.regime_label == "chaos"
+    # the same record as a single extension of that length: K to the bit (the pieces
+    # repeat the states exactly), λ1 to the re-alignment of the tangent between pieces
+    (alone,), _ = _extend(config, models, stacked, [6000])
+    assert ind.k01 == alone.k01 and ind.period == alone.period
+    assert ind.lle == pytest.approx(alone.lle, abs=1e-3)
+    (short,), used_short = _extend(config, models, stacked, [4000])
+    assert used_short[0] == 4000 and not short.agree
+
+
+def test_extension_is_independent_of_the_batch(monkeypatch):
+    from geardyn.analysis import record_extension
+
+    mus = [0.30, 0.40, 0.50]
+    config, models, stacked = _weak_chaos_values(mus)
+    lengths = [2000, 4000, 6000, 8000, 10000]
+    together = _extend(config, models, stacked, lengths)
+    assert sorted(set(together[1])) == [4000, 6000]   # 0.50 stops earlier than the others
+    monkeypatch.setattr(record_extension, "EXTENSION_LANES", 1)
+    one_lane = _extend(config, models, stacked, lengths)
+    for b in range(len(mus)):
+        alone = _extend(config, models[b:b + 1], [a[b:b + 1] for a in stacked], lengths)
+        for other in (alone, (one_lane[0][b:b + 1], one_lane[1][b:b + 1])):
+            assert other[0][0] == together[0][b] and other[1][0] == together[1][b]
+
+
 def test_fft_mean_square_displacement_equals_the_direct_average():
     from geardyn.analysis.zero_one import _mean_square_displacement, frequencies
 

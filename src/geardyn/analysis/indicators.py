@@ -39,7 +39,7 @@ class AnalysisSettings:
     k01_high: float = DEFAULT_K01_HIGH
     k01_n_c: int = 100
     k01_seed: int = 0
-    extend_record: tuple = (2000, 10000)
+    extend_record: tuple = (2000, 4000, 6000, 8000, 10000)
 
     def __post_init__(self):
         object.__setattr__(self, "extend_record", tuple(int(n) for n in self.extend_record))
@@ -146,6 +146,32 @@ def analyse_poincare(points, *, lle: float = float("nan"), observable: int = 0,
     return Indicators(period, n_distinct, float(lle), float(k), float(k_plain), int(bands),
                       reg.code, reg.label, reg.agree, diverged)
 
+
+
+def indicators_agree(points, *, lle: float = float("nan"), observable: int = 0,
+                     settings: AnalysisSettings = AnalysisSettings()) -> bool:
+    """``analyse_poincare(points, lle=lle, ...).agree``, computing only what decides it:
+    no distinct-point count, no plain K beside the band-aware one, and no 0–1 test at all
+    where the rule ignores K (a period with λ1 > lle_tol, or no period with λ1 < −lle_tol).
+    The record extension asks this at every length before the last."""
+    x = np.asarray(points, dtype=float)
+    if x.ndim == 1:
+        x = x[:, None]
+    if not np.all(np.isfinite(x)):
+        return True                    # diverged: excluded, as analyse_poincare labels it
+    period = detect_period(x, settings.period_rel_tol, settings.max_period)
+    if np.isfinite(lle) and (lle > settings.lle_tol if period else lle < -settings.lle_tol):
+        return False
+    k = float("nan")
+    if x.shape[0] >= 30:
+        phi = x[:, observable]
+        bands = band_period(x, settings.max_period, rel_tol=settings.period_rel_tol) \
+            if period == 0 else 0
+        k = (band_zero_one_test(phi, bands, n_c=settings.k01_n_c, seed=settings.k01_seed)
+             if bands and x.shape[0] // bands >= MIN_RETURN_ITERATES else
+             zero_one_test(phi, n_c=settings.k01_n_c, seed=settings.k01_seed))
+    return classify(period, lle, k, False, lle_tol=settings.lle_tol, k01_low=settings.k01_low,
+                    k01_high=settings.k01_high).agree
 
 COUPLED_STATES = ("x_sp", "x_sp_velocity", "y_s", "y_s_velocity", "y_p", "y_p_velocity")
 """The states that feed the mesh deflection δ (docs/model.md#dynamics): X_s, X_p are driven by friction

@@ -6,9 +6,11 @@ chaos, slow quasi-periodicity and long transients need longer records: the 0–1
 converges to 1 only slowly there (measured: docs/analysis.md, "Record extension": K = 0.45 → 0.95 from
 1000 to 10 000 points at μ0 = 0.4, ζ = 0.07, while λ1 = 0.03 is stable).  So a value
 whose indicators disagree is continued from its final state (no new transient: the record
-so far is the transient) for the next length of ``analysis.extend_record`` and analysed
-again on that longer record alone; this repeats until they agree or the lengths are used
-up.  The label is then that of the longest record analysed; ``record_periods`` says which.
+so far is the transient) in one integration, and the record of that continuation is
+analysed again at each length L of ``analysis.extend_record`` — its first L mesh periods —
+until the indicators agree or the lengths are used up.  The label is that of the last
+record analysed; ``record_periods`` says which.  Which record a value stops on depends only
+on its own integration and the lengths, never on which values share a kernel batch.
 
 The continuation chain itself is untouched (the next value is seeded from the state
 after the sweep's own record), so the sweep data do not depend on the analysis settings,
@@ -18,6 +20,7 @@ always counts the stored (figure) record.
 
 from __future__ import annotations
 
+from collections import deque
 from typing import Mapping, Sequence
 
 import numpy as np
@@ -25,11 +28,32 @@ import xarray as xr
 
 from ..dynamics.parameters import STATE_NAMES, GearModel
 from ..dynamics.simulate import Integrator
-from .indicators import COUPLED_STATES, AnalysisSettings, analyse_poincare, indicator_dataset
+from .indicators import (COUPLED_STATES, AnalysisSettings, analyse_poincare, indicator_dataset,
+                         indicators_agree)
 
 COUPLED = [STATE_NAMES.index(s) for s in COUPLED_STATES]
-EXTENSION_BATCH = 32
-"""Values extended together (bounds the memory of 10 000-period records)."""
+EXTENSION_LANES = 64
+"""Values advanced by one kernel call (four 16-lane SIMD groups; a finished value's slot
+is refilled at once; bounds the records held: 64 × 10 000 × 6 doubles = 31 MB)."""
+ALIGN_PERIODS = 64
+"""Mesh periods re-integrated before each piece of an extension: the kernel starts every
+call with a fresh tangent vector, so each piece starts this many periods before the end of
+the record so far (the stored record for the first piece), whose states it repeats to the
+bit, and the tangent is aligned there before its growth counts (as the sweep's transient
+aligns it).  λ1 over the pieces is then that of one integration up to a misalignment
+decaying like exp(−(λ1 − λ2) · 64) (measured: benchmarks/RESULTS.md, "Record extension")."""
+
+
+class _Extension:
+    """One value's continuation: its record so far and where the next piece starts (the
+    Poincaré point ``transient`` periods before the end of the record so far)."""
+
+    def __init__(self, index: int, points, final_state, n_distinct: int, longest: int):
+        self.index, self.n_distinct, self.final_state = index, n_distinct, final_state
+        self.transient = min(ALIGN_PERIODS, len(points))
+        self.start = np.array(points[len(points) - self.transient], dtype=float)
+        self.record = np.empty((longest, len(COUPLED)))
+        self.periods, self.growth, self.lle, self.step, self.diverged = 0, 0.0, 0.0, 0, False
 
 
 def analyse_values(models: Sequence[GearModel], final_states, poincare, lle, status,
@@ -44,30 +68,68 @@ def analyse_values(models: Sequence[GearModel], final_states, poincare, lle, sta
         them (NaN: not computed); status : (B,) kernel status (0 = ok).
     solver : the ``solver`` config section; settings : the analysis settings.
 
+    A value whose indicators disagree on the N stored points is integrated on from its
+    final state up to the longest of ``settings.extend_record``; at each of those lengths
+    L its first L periods are analysed (λ1 over them), and the extension stops at the first
+    L where the indicators agree (or the integration diverges).  Values at different
+    lengths share kernel calls; the result of each value is independent of that.
+
     Returns (indicators list of length B, record_periods int array (B,)).
     """
     poincare = np.asarray(poincare, dtype=float)
     n_batch, n_rec = poincare.shape[:2]
+    final_states = np.asarray(final_states, dtype=float).reshape(n_batch, 10)
     inds = [analyse_poincare(poincare[b][:, COUPLED], lle=float(lle[b]),
                              diverged=bool(status[b] != 0), settings=settings)
             for b in range(n_batch)]
     used = np.full(n_batch, n_rec, dtype=np.int32)
-    states = np.array(final_states, dtype=float).reshape(n_batch, 10)
+    lengths = settings.extend_record
+    queue = deque(b for b in range(n_batch) if not inds[b].agree and not inds[b].diverged)
+    if not lengths or not queue:
+        return inds, used
     integ = Integrator(dict(solver))
     lyapunov = bool(solver.get("lyapunov", True))
-    for length in settings.extend_record:
-        todo = [b for b in range(n_batch) if not inds[b].agree and not inds[b].diverged]
-        for start in range(0, len(todo), EXTENSION_BATCH):
-            part = todo[start:start + EXTENSION_BATCH]
-            res = integ.run([models[b] for b in part], states[part], 0, length,
-                            lyapunov=lyapunov)
-            for j, b in enumerate(part):
-                inds[b] = analyse_poincare(res.poincare[j][:, COUPLED], lle=float(res.lle[j]),
-                                           diverged=bool(res.status[j] != 0),
-                                           settings=settings, n_distinct=inds[b].n_distinct)
-                used[b] = length
-                states[b] = res.state[j]
+    pieces = np.diff((0,) + lengths)
+    pool: list[_Extension] = []
+    while queue or pool:
+        while queue and len(pool) < EXTENSION_LANES:
+            b = queue.popleft()
+            pool.append(_Extension(b, poincare[b], final_states[b], inds[b].n_distinct,
+                                   lengths[-1]))
+        # one kernel call advances the values whose next piece is the commonest
+        keys = [(int(pieces[e.step]), e.transient) for e in pool]
+        piece, n_align = max(sorted(set(keys)), key=keys.count)
+        part = [e for e, k in zip(pool, keys) if k == (piece, n_align)]
+        res = integ.run([models[e.index] for e in part], np.stack([e.start for e in part]),
+                        n_align, piece, lyapunov=lyapunov)
+        for j, e in enumerate(part):
+            _advance(e, res, j, piece)
+            record = e.record[:e.periods]
+            if (e.step < len(lengths) and not e.diverged
+                    and not indicators_agree(record, lle=e.lle, settings=settings)):
+                continue               # on to the next length
+            inds[e.index] = analyse_poincare(record, lle=e.lle, diverged=e.diverged,
+                                             settings=settings, n_distinct=e.n_distinct)
+            used[e.index] = e.periods
+            pool.remove(e)
     return inds, used
+
+
+def _advance(e: _Extension, res, j: int, piece: int) -> None:
+    """Append kernel result ``j`` (a piece of ``piece`` periods) to extension ``e``."""
+    if e.periods == 0 and not np.array_equal(res.poincare[j][0], e.final_state):
+        # the re-integrated end of the stored record must reach its final state exactly
+        raise ValueError(f"value {e.index}: the stored Poincaré record does not continue to "
+                         "the stored final_state (chunk from another kernel?); rerun its sweep")
+    e.record[e.periods:e.periods + piece] = res.poincare[j][:, COUPLED]
+    e.growth += float(res.lle[j]) * piece
+    # one piece: the kernel's own λ1, to the bit
+    e.lle = float(res.lle[j]) if e.periods == 0 else e.growth / (e.periods + piece)
+    e.periods += piece
+    e.step += 1
+    e.diverged = bool(res.status[j] != 0)
+    e.transient = min(ALIGN_PERIODS, piece)
+    e.start = np.array(res.poincare[j][piece - e.transient], dtype=float)
 
 
 def analyse_chunk(chunk: xr.Dataset, config: Mapping, mesh_stiffness=None,

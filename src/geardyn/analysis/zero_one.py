@@ -27,8 +27,6 @@ standard deviation is below ``constant_tol`` times its scale is declared regular
 
 from __future__ import annotations
 
-from functools import lru_cache
-
 import numpy as np
 
 C_RANGE = (np.pi / 5.0, 4.0 * np.pi / 5.0)
@@ -43,24 +41,35 @@ def frequencies(n_c: int = 100, seed: int = 0) -> np.ndarray:
     return np.sort(rng.uniform(C_RANGE[0], C_RANGE[1], size=n_c))
 
 
-@lru_cache(maxsize=4)
+_PREFIX_TABLES: dict = {}
+"""Per (table, c): the longest table computed so far; shorter records use its prefix."""
+
+
+def _prefix_table(name: str, n: int, c_bytes: bytes, make) -> np.ndarray:
+    """Columns 1 … n of the table ``make(k, c)`` (k = 1 … m, one row per c), cached as the
+    longest computed: every entry depends on its own k and c only, so a prefix equals the
+    shorter table to the bit, and records of several lengths (record extension) share one."""
+    table = _PREFIX_TABLES.get((name, c_bytes))
+    if table is None or table.shape[1] < n:
+        if len(_PREFIX_TABLES) >= 8:   # a few (n_c, seed) at a time; drop the oldest
+            _PREFIX_TABLES.pop(next(iter(_PREFIX_TABLES)))
+        c = np.frombuffer(c_bytes)[:, None]
+        table = make(np.arange(1, n + 1), c)
+        table.setflags(write=False)
+        _PREFIX_TABLES[(name, c_bytes)] = table
+    return table[:, :n]
+
+
 def _phase_factors(n: int, c_bytes: bytes) -> np.ndarray:
     """e^{i j c}, j = 1 … n, per row c: the same for every series of one length (cached;
     the exponentials are a third of the test's cost on long records)."""
-    c = np.frombuffer(c_bytes)[:, None]
-    out = np.exp(1j * np.arange(1, n + 1) * c)
-    out.setflags(write=False)
-    return out
+    return _prefix_table("phase", n, c_bytes, lambda j, c: np.exp(1j * j * c))
 
 
-@lru_cache(maxsize=4)
 def _oscillation(n_cut: int, c_bytes: bytes) -> np.ndarray:
     """(1 − cos n c)/(1 − cos c), n = 1 … n_cut, per row c (GM09 eq. (2.5) without (Eφ)²)."""
-    c = np.frombuffer(c_bytes)[:, None]
-    lags = np.arange(1, n_cut + 1)
-    out = (1.0 - np.cos(lags[None, :] * c)) / (1.0 - np.cos(c))
-    out.setflags(write=False)
-    return out
+    return _prefix_table("oscillation", n_cut, c_bytes,
+                         lambda lags, c: (1.0 - np.cos(lags[None, :] * c)) / (1.0 - np.cos(c)))
 
 
 def _fft_size(m: int) -> int:
@@ -82,9 +91,15 @@ def _mean_square_displacement(z: np.ndarray, n_cut: int) -> np.ndarray:
     import scipy.fft
 
     n = z.shape[1]
-    f = scipy.fft.fft(z, _fft_size(n + n_cut + 1), axis=1)
+    m = _fft_size(n + n_cut + 1)
+    f = scipy.fft.fft(z, m, axis=1)
     power = f.real * f.real + f.imag * f.imag
-    acf = scipy.fft.ifft(power, axis=1)[:, 1:n_cut + 1].real   # Σ_j z_{j+n} z̄_j
+    # Re ifft(P) = irfft of P's even part (P real): half the inverse transform
+    half = m // 2 + 1
+    even = power[:, :half].copy()
+    even[:, 1:] += power[:, m - 1:m - half:-1]
+    even[:, 1:] *= 0.5
+    acf = scipy.fft.irfft(even, m, axis=1)[:, 1:n_cut + 1]     # Σ_j Re z_{j+n} z̄_j
     a2 = z.real * z.real + z.imag * z.imag
     c2 = np.concatenate([np.zeros((z.shape[0], 1)), np.cumsum(a2, axis=1)], axis=1)
     lags = np.arange(1, n_cut + 1)

@@ -13,5 +13,5 @@ properties:
     type: array
     items: {type: integer, minimum: 30, maximum: 1000000}
     unit: "1"
-    default: [2000, 10000]
-    description: "Record lengths (mesh periods), tried in order, for a value whose indicators disagree on the recorded periods: the value is continued from its final state and analysed again on the longer record (docs/analysis.md#record-extension). Strictly increasing; [] never extends. Changing it reruns the chunk analyses, not the integrations."
+    default: [2000, 4000, 6000, 8000, 10000]
+    description: "Record lengths (mesh periods) of the extension of a value whose indicators disagree on the recorded periods: the value is continued from its final state in one integration and its first L periods are analysed at each length L in turn, stopping at the first where the indicators agree (docs/analysis.md#record-extension). Strictly increasing; [] never extends. Changing it reruns the chunk analyses, not the integrations."
