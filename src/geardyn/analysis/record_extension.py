@@ -48,8 +48,10 @@ class _Extension:
     """One value's continuation: its record so far and where the next piece starts (the
     Poincaré point ``transient`` periods before the end of the record so far)."""
 
-    def __init__(self, index: int, points, final_state, n_distinct: int, longest: int):
+    def __init__(self, index: int, points, final_state, n_distinct: int, longest: int,
+                 tables):
         self.index, self.n_distinct, self.final_state = index, n_distinct, final_state
+        self.tables = tables           # the kernel's (tab, h, par) of this value
         self.transient = min(ALIGN_PERIODS, len(points))
         self.start = np.array(points[len(points) - self.transient], dtype=float)
         self.record = np.empty((longest, len(COUPLED)))
@@ -90,18 +92,23 @@ def analyse_values(models: Sequence[GearModel], final_states, poincare, lle, sta
     integ = Integrator(dict(solver))
     lyapunov = bool(solver.get("lyapunov", True))
     pieces = np.diff((0,) + lengths)
+    # the kernel's tables of every value to extend, built once (shared by content) for all
+    grid, *tables = integ.prepare([models[b] for b in queue])
+    slot = {b: i for i, b in enumerate(queue)}
     pool: list[_Extension] = []
     while queue or pool:
         while queue and len(pool) < EXTENSION_LANES:
             b = queue.popleft()
             pool.append(_Extension(b, poincare[b], final_states[b], inds[b].n_distinct,
-                                   lengths[-1]))
+                                   lengths[-1], [a[slot[b]:slot[b] + 1] for a in tables]))
         # one kernel call advances the values whose next piece is the commonest
         keys = [(int(pieces[e.step]), e.transient) for e in pool]
         piece, n_align = max(sorted(set(keys)), key=keys.count)
         part = [e for e, k in zip(pool, keys) if k == (piece, n_align)]
+        prepared = (grid, *(np.ascontiguousarray(np.concatenate([e.tables[k] for e in part]))
+                            for k in range(3)))
         res = integ.run([models[e.index] for e in part], np.stack([e.start for e in part]),
-                        n_align, piece, lyapunov=lyapunov)
+                        n_align, piece, prepared=prepared, lyapunov=lyapunov)
         for j, e in enumerate(part):
             _advance(e, res, j, piece)
             record = e.record[:e.periods]

@@ -154,8 +154,17 @@ def zero_one_test(series, *, n_c: int = 100, seed: int = 0, n_cut: int | None = 
     scale = scale if scale > 0 else 1.0
     if phi.size and float(np.std(phi)) <= constant_tol * scale:
         return 0.0
-    k = k_statistics(phi, frequencies(n_c, seed), n_cut)
-    return float(np.median(k))
+    key = (phi.tobytes(), n_c, seed, n_cut)
+    if key not in _RECENT:
+        if len(_RECENT) >= 4:
+            _RECENT.pop(next(iter(_RECENT)))
+        _RECENT[key] = float(np.median(k_statistics(phi, frequencies(n_c, seed), n_cut)))
+    return _RECENT[key]
+
+
+_RECENT: dict = {}
+"""The last few K by series: the record extension asks for the K that decides agreement and
+then, on the record it stops at, for all indicators (the same series twice)."""
 
 
 BAND_METHODS = ("residual", "iterate")
