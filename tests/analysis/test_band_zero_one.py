@@ -102,3 +102,15 @@ def test_exactly_periodic_residual_is_regular_and_iterate_method():
         band_zero_one_test(y[:200], 7, method="iterate")
     with pytest.raises(ValueError, match="method"):
         band_zero_one_test(y, 2, method="bogus")
+
+
+@pytest.mark.parametrize("r", [3.2, 3.59, 3.7, 4.0])       # period 2, two-band, mixing chaos
+@pytest.mark.parametrize("lle", [-0.05, 0.0, 0.05, float("nan")])
+def test_the_agreement_decision_equals_the_full_indicators(r, lle):
+    # indicators_agree is what the record extension asks below its last length: it must
+    # decide exactly as analyse_poincare (same K where K counts), for every branch of the rule
+    from geardyn.analysis.indicators import indicators_agree
+
+    x = logistic_orbit(r, 0.3, 2000)
+    full = analyse_poincare(x, lle=lle)
+    assert indicators_agree(x, lle=lle) == full.agree
