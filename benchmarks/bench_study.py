@@ -16,15 +16,27 @@ archive 5982f0b | tar -x -C /tmp/prev``), the same study runs there too, one aft
 other in this run; its numba cache is warmed first by a one-value sweep (untimed), as
 this tree's is.  The config must be valid in both trees (``--config`` of OLD_TREE's own
 config by default for it: the same file name under OLD_TREE).
+
+Snakemake's ``benchmark:`` files sample a job's CPU once a second for its first 30 s and
+every 30 s after that, so they miss up to that much of every job's last interval.  The
+exact split is taken at process exit instead: a ``sitecustomize`` hook (on ``PYTHONPATH``
+of the run only) appends each Python process's own CPU (user + sys, its waited children
+included) and its rule to a file; Snakemake's own process is the row ``snakemake``.
+
+With ``--seed RUN_DIR`` (e.g. ``results/paper`` of a finished run) the intermediate,
+sweep and dataset files of that run are copied in first, so only the tail runs: tables,
+figures, report items and the archive.
 """
 
 from __future__ import annotations
 
 import argparse
 import csv
+import json
 import os
 import re
 import resource
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -44,6 +56,9 @@ RULES = [  # benchmark file (relative to results/<run>/benchmarks/) -> rule
     (r"trajectory_[^/]*\.tsv", "trajectory"),
     (r"continuation_[^/]*\.tsv", "continuation"),
     (r"model_variants/[^/]*\.tsv", "model_variant_sweeps"),
+    (r"maps/[^/]+/tile[^/]*\.tsv", "map_tile"),
+    (r"maps/assemble_[^/]*\.tsv", "assemble_map"),
+    (r"calibration/point[^/]*\.tsv", "calibration_point"),
     (r"([^/]+)\.tsv", None),   # one-job rules: the file is named after the rule
 ]
 
@@ -54,6 +69,15 @@ def _rule(rel: str) -> str:
         if m:
             return rule or m.group(1)
     return "other"
+
+
+def _number(text: str) -> float:
+    """A benchmark file's value; 0 where Snakemake took no sample ("NA": a job shorter
+    than its first sampling interval)."""
+    try:
+        return float(text)
+    except ValueError:
+        return 0.0
 
 
 def _split(bench_dir: Path) -> dict[str, dict]:
@@ -67,13 +91,54 @@ def _split(bench_dir: Path) -> dict[str, dict]:
         r = out.setdefault(_rule(f.relative_to(bench_dir).as_posix()),
                            {"jobs": 0, "cpu_s": 0.0, "wall_s": 0.0})
         r["jobs"] += 1
-        r["cpu_s"] += float(rows[-1]["cpu_time"])
-        r["wall_s"] += float(rows[-1]["s"])
+        r["cpu_s"] += _number(rows[-1]["cpu_time"])
+        r["wall_s"] += _number(rows[-1]["s"])
     return out
 
 
-def _env(tree: Path) -> dict[str, str]:
-    return {**os.environ, "PATH": f"{BIN}:{os.environ['PATH']}", "PYTHONPATH": str(tree / "src")}
+# The exit hook of every Python process of a run (see the module docstring): one JSON line
+# per process with its rule (a job script's ``snakemake.rule``) and CPU seconds.
+_HOOK = """
+import atexit, json, os, resource, sys
+
+
+def _geardyn_bench_cpu():
+    smk = getattr(sys.modules.get("__main__"), "snakemake", None)
+    me = resource.getrusage(resource.RUSAGE_SELF)
+    kids = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = me.ru_utime + me.ru_stime
+    if smk is not None and hasattr(smk, "rule"):
+        rule = smk.rule
+        cpu += kids.ru_utime + kids.ru_stime
+    else:   # Snakemake itself (its children are the jobs) or another Python process
+        name = os.path.basename(sys.argv[0] or "python")
+        rule = "snakemake" if name == "snakemake" else f"python {name}"
+    with open(os.environ["GEARDYN_BENCH_CPU"], "a") as fh:
+        fh.write(json.dumps({"rule": rule, "cpu_s": cpu}) + "\\n")
+
+
+if os.environ.get("GEARDYN_BENCH_CPU"):
+    atexit.register(_geardyn_bench_cpu)
+"""
+
+
+def _env(tree: Path, hook: Path | None = None) -> dict[str, str]:
+    path = str(tree / "src") if hook is None else f"{hook}:{tree / 'src'}"
+    env = {**os.environ, "PATH": f"{BIN}:{os.environ['PATH']}", "PYTHONPATH": path}
+    if hook is not None:
+        env["GEARDYN_BENCH_CPU"] = str(hook / "cpu.jsonl")
+    return env
+
+
+def _exact(records: Path) -> dict[str, dict]:
+    """Per rule: processes and CPU s, from the exit hook's records."""
+    out: dict[str, dict] = {}
+    for line in records.read_text().splitlines() if records.is_file() else []:
+        r = json.loads(line)
+        row = out.setdefault(r["rule"], {"jobs": 0, "cpu_s": 0.0})
+        row["jobs"] += 1
+        row["cpu_s"] += r["cpu_s"]
+    return out
 
 
 def _warm(tree: Path, config: Path) -> None:
@@ -92,29 +157,48 @@ def _warm(tree: Path, config: Path) -> None:
                        env=_env(tree), check=True, stdout=subprocess.DEVNULL, cwd=tree)
 
 
-def run_study(tree: Path, config: Path, cores: int, targets: list[str]) -> dict:
+def run_study(tree: Path, config: Path, cores: int, targets: list[str],
+              seed: Path | None = None) -> dict:
     run = yaml.safe_load(config.read_text())["run"]
     with tempfile.TemporaryDirectory(prefix="geardyn-study-") as tmp:
         work = Path(tmp)
         for name in ("config", "envs"):
             if (tree / name).exists():
                 (work / name).symlink_to(tree / name)
+        for name in ("intermediate", "sweeps", "datasets") if seed else ():
+            if (seed / name).is_dir():   # copy2: the seed's modification times, no reruns
+                shutil.copytree(seed / name, work / "results" / run / name,
+                                copy_function=shutil.copy2)
+        hook = work / ".bench-hook"
+        hook.mkdir()
+        (hook / "sitecustomize.py").write_text(_HOOK)
         before = resource.getrusage(resource.RUSAGE_CHILDREN)
         t0 = time.perf_counter()
         proc = subprocess.run([str(BIN / "snakemake"), *targets, "--snakefile",
                                str(tree / "Snakefile"), "--directory", str(work), "--cores",
                                str(cores), "--configfile", str(config), "--quiet", "all"],
-                              env=_env(tree), cwd=work, capture_output=True, text=True)
+                              env=_env(tree, hook), cwd=work, capture_output=True, text=True)
         wall = time.perf_counter() - t0
         after = resource.getrusage(resource.RUSAGE_CHILDREN)
         if proc.returncode != 0:
             sys.stderr.write(proc.stderr[-4000:])
             raise SystemExit(f"snakemake failed in {tree} (exit {proc.returncode})")
         split = _split(work / "results" / run / "benchmarks")
+        exact = _exact(hook / "cpu.jsonl")
     cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
-    split["other (no benchmark file: snakemake, figures, tables, archive)"] = {
-        "jobs": 0, "cpu_s": max(0.0, cpu - sum(r["cpu_s"] for r in split.values())),
-        "wall_s": float("nan")}
+    for rule, row in split.items():
+        row["exact_cpu_s"] = exact.pop(rule, {}).get("cpu_s", float("nan"))
+    for rule, row in exact.items():   # Snakemake itself, rules without a benchmark file
+        split[rule] = {"jobs": row["jobs"], "cpu_s": float("nan"),
+                       "exact_cpu_s": row["cpu_s"], "wall_s": float("nan")}
+    measured = sum(r["cpu_s"] for r in split.values() if r["cpu_s"] == r["cpu_s"])
+    split["other (CPU minus benchmark files)"] = {
+        "jobs": 0, "cpu_s": max(0.0, cpu - measured), "wall_s": float("nan"),
+        "exact_cpu_s": float("nan")}
+    hooked = sum(r["exact_cpu_s"] for r in split.values() if r["exact_cpu_s"] == r["exact_cpu_s"])
+    split["unhooked (shells, interpreter teardown)"] = {
+        "jobs": 0, "cpu_s": float("nan"), "wall_s": float("nan"),
+        "exact_cpu_s": cpu - hooked}
     return {"wall_s": wall, "cpu_s": cpu, "split": split}
 
 
@@ -124,31 +208,40 @@ def main() -> int:
     ap.add_argument("--cores", type=int, default=2)
     ap.add_argument("--before", type=Path, help="a whole tree of the previous implementation")
     ap.add_argument("--targets", nargs="+", default=["all", "archive"])
+    ap.add_argument("--seed", type=Path, help="a finished run directory (results/<run>) whose "
+                    "intermediate/, sweeps/ and datasets/ are copied in: only the tail runs")
     args = ap.parse_args()
     trees = [("this tree", REPO)] + ([("before", args.before.resolve())] if args.before else [])
     results = {}
     for label, tree in trees:
         config = (tree / args.config).resolve()
-        _warm(tree, config)
-        results[label] = run_study(tree, config, args.cores, args.targets)
+        if args.seed is None:   # a seeded run integrates nothing
+            _warm(tree, config)
+        results[label] = run_study(tree, config, args.cores, args.targets, args.seed)
     load = os.getloadavg()[0]
     rows = []
     print(f"study {args.config}, targets {' '.join(args.targets)}, --cores {args.cores} "
           f"(load average at the end {load:.1f})")
     for label, r in results.items():
         print(f"\n{label}: wall {r['wall_s']:.1f} s, CPU {r['cpu_s']:.1f} s")
-        print(f"  {'rule':62s} {'jobs':>5s} {'CPU s':>8s} {'wall s':>8s}")
-        for rule, s in sorted(r["split"].items(), key=lambda kv: -kv[1]["cpu_s"]):
-            print(f"  {rule:62s} {s['jobs']:5d} {s['cpu_s']:8.1f} {s['wall_s']:8.1f}")
+        print(f"  {'rule':44s} {'jobs':>5s} {'CPU s':>8s} {'bench s':>8s} {'wall s':>8s}")
+        for rule, s in sorted(r["split"].items(), key=lambda kv: -max(
+                (v for v in (kv[1]["exact_cpu_s"], kv[1]["cpu_s"]) if v == v), default=0.0)):
+            print(f"  {rule:44s} {s['jobs']:5d} {s['exact_cpu_s']:8.1f} {s['cpu_s']:8.1f} "
+                  f"{s['wall_s']:8.1f}")
             rows.append({"tree": label, "rule": rule, **s})
         rows.append({"tree": label, "rule": "TOTAL", "jobs": sum(
-            s["jobs"] for s in r["split"].values()), "cpu_s": r["cpu_s"], "wall_s": r["wall_s"]})
+            s["jobs"] for s in r["split"].values()), "cpu_s": r["cpu_s"],
+            "exact_cpu_s": r["cpu_s"], "wall_s": r["wall_s"]})
     append_results("bench_study", rows, [("tree", "tree", "s"), ("rule", "rule", "s"),
-                                         ("jobs", "jobs", "d"), ("cpu_s", "CPU (s)", ".1f"),
+                                         ("jobs", "jobs", "d"),
+                                         ("exact_cpu_s", "CPU at exit (s)", ".1f"),
+                                         ("cpu_s", "CPU, benchmark file (s)", ".1f"),
                                          ("wall_s", "wall (s)", ".1f")],
-                   f"{args.config}, --cores {args.cores}, load {load:.1f}",
+                   f"{args.config}, --cores {args.cores}, load {load:.1f}"
+                   + (f", seeded from {args.seed}" if args.seed else ""),
                    config=args.config, cores=args.cores, targets=args.targets,
-                   load_average=load)
+                   load_average=load, seed=str(args.seed) if args.seed else None)
     return 0
 
 

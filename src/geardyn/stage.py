@@ -86,8 +86,21 @@ def _module_file(name: str, root: Path) -> Path | None:
     return None
 
 
+# (module, file, mtime, size) -> its geardyn imports: one parse of the workflow digests
+# ~30 closures over the same files, and parsing them is most of its time.
+_IMPORTS: dict[tuple, frozenset[str]] = {}
+
+
 def _imports(name: str, path: Path) -> set[str]:
     """geardyn modules imported anywhere in one module (function-level imports too)."""
+    st = path.stat()
+    key = (name, str(path), st.st_mtime_ns, st.st_size)
+    if key not in _IMPORTS:
+        _IMPORTS[key] = frozenset(_parse_imports(name, path))
+    return set(_IMPORTS[key])
+
+
+def _parse_imports(name: str, path: Path) -> set[str]:
     is_package = path.name == "__init__.py"
     here = name.split(".") if is_package else name.split(".")[:-1]
     found: set[str] = set()

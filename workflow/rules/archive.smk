@@ -18,6 +18,8 @@ rule archive:
         code=stage_code("archive"),
     log:
         log_path("archive"),
+    benchmark:
+        bench_path("archive"),
     threads: 1
     resources:
         mem_mb=500,

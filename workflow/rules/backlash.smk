@@ -11,6 +11,8 @@ rule fractal_backlash:
         code=stage_code("fractal_backlash"),
     log:
         log_path("fractal_backlash"),
+    benchmark:
+        bench_path("fractal_backlash"),
     threads: 1
     resources:
         mem_mb=500,
@@ -32,6 +34,8 @@ rule table1:
         code=stage_code("table1"),
     log:
         log_path("table1"),
+    benchmark:
+        bench_path("table1"),
     threads: 1
     resources:
         mem_mb=300,
@@ -53,6 +57,8 @@ rule fig03:
         code=code_digest("geardyn.plotting.fig03"),
     log:
         log_path("fig03"),
+    benchmark:
+        bench_path("fig03"),
     threads: 1
     resources:
         mem_mb=500,

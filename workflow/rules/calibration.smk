@@ -78,6 +78,8 @@ if not CALIBRATION_SWEEPS_MISSING:
             code=stage_code("calibration"),
         log:
             log_path("calibration"),
+        benchmark:
+            bench_path("calibration_report"),
         threads: 1
         resources:
             mem_mb=1000,

@@ -39,6 +39,8 @@ rule bifurcation_points:
         code=stage_code("bifurcation_points"),
     log:
         log_path("bifurcation_points"),
+    benchmark:
+        bench_path("bifurcation_points"),
     threads: 1
     resources:
         mem_mb=1000,

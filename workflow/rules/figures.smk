@@ -1,6 +1,6 @@
 # Bifurcation figures (Figs. 9, 11, 13) and panel figures (Figs. 10, 12, 14).
 # Helpers (FIGURE_NAMES, figure_members, figure_files): common.smk.
-from geardyn.plotting.bifurcation import scalars_label
+from geardyn.plotting.labels import scalars_label
 
 for _fig in ("fig09", "fig11", "fig13"):
     _names = figure_members(SWEEPS, _fig)
@@ -27,6 +27,8 @@ for _fig in ("fig09", "fig11", "fig13"):
             code=code_digest("geardyn.plotting.bifurcation"),
         log:
             log_path(_fig),
+        benchmark:
+            bench_path(_fig),
         threads: 1
         resources:
             mem_mb=1500,
@@ -58,6 +60,8 @@ for _fig in ("fig10", "fig12", "fig14"):
             code=code_digest("geardyn.plotting.panels"),
         log:
             log_path(_fig),
+        benchmark:
+            bench_path(_fig),
         threads: 1
         resources:
             mem_mb=1500,

@@ -34,6 +34,8 @@ rule fig06:
         code=code_digest("geardyn.plotting.fig06"),
     log:
         log_path("fig06"),
+    benchmark:
+        bench_path("fig06"),
     threads: 1
     resources:
         mem_mb=500,

@@ -49,6 +49,8 @@ rule assemble_map:
         code=stage_code("assemble_map"),
     log:
         f"{OUT}/logs/maps/assemble_{{map}}.log",
+    benchmark:
+        f"{OUT}/benchmarks/maps/assemble_{{map}}.tsv"
     threads: 1
     resources:
         mem_mb=1000,
@@ -78,6 +80,8 @@ for _map in MAPS:
             code=code_digest("geardyn.plotting.maps"),
         log:
             log_path(f"map_figure_{_map}"),
+        benchmark:
+            bench_path(f"map_figure_{_map}"),
         threads: 1
         resources:
             mem_mb=1500,

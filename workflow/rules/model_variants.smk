@@ -59,6 +59,8 @@ if not VARIANT_SWEEPS_MISSING:
             code=stage_code("model_variants_table"),
         log:
             log_path("model_variants"),
+        benchmark:
+            bench_path("model_variants_table"),
         threads: 1
         resources:
             mem_mb=1000,

@@ -34,6 +34,8 @@ rule fig08:
         code=code_digest("geardyn.plotting.fig08"),
     log:
         log_path("fig08"),
+    benchmark:
+        bench_path("fig08"),
     threads: 1
     resources:
         mem_mb=500,

@@ -61,6 +61,16 @@ def sha256(path: str | Path, block: int = 1 << 20) -> str:
     return h.hexdigest()
 
 
+def _copy_hashed(src: Path, target: Path, block: int = 1 << 20) -> str:
+    """Copy ``src`` to ``target`` and return the SHA-256 of the bytes copied (one read)."""
+    h = hashlib.sha256()
+    with open(src, "rb") as fin, open(target, "wb") as fout:
+        while chunk := fin.read(block):
+            h.update(chunk)
+            fout.write(chunk)
+    return h.hexdigest()
+
+
 def installed_packages() -> list[str]:
     """``name==version`` of every distribution in the running environment, sorted."""
     seen = {}
@@ -101,10 +111,11 @@ def build_archive(dest: str | Path, files: Mapping[str, str | Path], *, config: 
 
     tmp = Path(tempfile.mkdtemp(prefix=f".{dest.name}.", suffix=".part", dir=dest.parent))
     try:
+        digests = {}   # each file is read once: copied and hashed together
         for name, src in sorted(members.items()):
             target = tmp / name
             target.parent.mkdir(parents=True, exist_ok=True)
-            shutil.copyfile(src, target)
+            digests[name] = _copy_hashed(src, target)
         (tmp / "config.yaml").write_text(
             "# Resolved configuration of this run (defaults filled by geardyn.config).\n"
             + yaml.safe_dump(json.loads(json.dumps(dict(config))), sort_keys=True),
@@ -122,12 +133,13 @@ def build_archive(dest: str | Path, files: Mapping[str, str | Path], *, config: 
             "git_commit": git_commit(),
             "command": command if command is not None else " ".join(sys.argv),
             "files": {name: (tmp / name).stat().st_size for name in listed},
-            "sha256": {name: sha256(tmp / name) for name in listed},
+            "sha256": {name: digests.get(name) or sha256(tmp / name) for name in listed},
         }
         manifest[_SELF] = hashlib.sha256(_manifest_text(manifest).encode()).hexdigest()
-        (tmp / MANIFEST).write_text(_manifest_text(manifest), encoding="utf-8")
-        listed = sorted([*listed, MANIFEST])
-        (tmp / SUMS).write_text("".join(f"{sha256(tmp / n)}  {n}\n" for n in listed),
+        text = _manifest_text(manifest)
+        (tmp / MANIFEST).write_text(text, encoding="utf-8")
+        sums = {**manifest["sha256"], MANIFEST: hashlib.sha256(text.encode()).hexdigest()}
+        (tmp / SUMS).write_text("".join(f"{sums[n]}  {n}\n" for n in sorted(sums)),
                                 encoding="utf-8")
         for p in [tmp, *tmp.rglob("*")]:
             os.chmod(p, 0o755 if p.is_dir() else 0o644)

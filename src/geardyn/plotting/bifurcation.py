@@ -29,6 +29,7 @@ from matplotlib.patches import Patch
 from ..io import sweep_dim
 from ..sweepable import PARAMETERS
 from .common import figure_style, panel_label, save_figure
+from .labels import scalars_label
 
 Y_LABEL = r"$\bar{X}_{sp}$ (–)"
 UP_COLOR = "k"
@@ -83,20 +84,6 @@ def fixed_parameters_label(ds: xr.Dataset) -> str:
     except (KeyError, TypeError, ValueError):
         return ""
     return scalars_label(sweep.get("set", {}), skip=ds.attrs.get("parameter"))
-
-
-def scalars_label(values: Mapping[str, float], skip: str | None = None) -> str:
-    """'Ω = 2.40, μ0 = 0.05, b_h = 11 µm' for config ``set`` values (SI), in the display
-    units of geardyn.sweepable, leaving out ``skip`` (a sweep's own parameter)."""
-    parts = []
-    for key, value in values.items():
-        if key == skip:
-            continue
-        if key in PARAMETERS:
-            parts.append(f"{PARAMETERS[key].symbol} = {PARAMETERS[key].display(value)}")
-        else:
-            parts.append(f"{key} = {value:g}")
-    return ", ".join(parts)
 
 
 def axis_label(long_name: str, units: str) -> str:
