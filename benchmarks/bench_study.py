@@ -54,8 +54,8 @@ RULES = [  # benchmark file (relative to results/<run>/benchmarks/) -> rule
     (r"sweeps/[^/]+/indicators[^/]*\.tsv", "analyse_chunk"),
     (r"assemble_[^/]*\.tsv", "assemble_sweep"),
     (r"trajectory_[^/]*\.tsv", "trajectory"),
-    (r"continuation_[^/]*\.tsv", "continuation"),
-    (r"model_variants/[^/]*\.tsv", "model_variant_sweeps"),
+    (r"continuation_[^/]*\.tsv", "continuation_sweep"),
+    (r"model_variants/[^/]*\.tsv", "model_variant"),
     (r"maps/[^/]+/tile[^/]*\.tsv", "map_tile"),
     (r"maps/assemble_[^/]*\.tsv", "assemble_map"),
     (r"calibration/point[^/]*\.tsv", "calibration_point"),
@@ -176,7 +176,9 @@ def run_study(tree: Path, config: Path, cores: int, targets: list[str],
         t0 = time.perf_counter()
         proc = subprocess.run([str(BIN / "snakemake"), *targets, "--snakefile",
                                str(tree / "Snakefile"), "--directory", str(work), "--cores",
-                               str(cores), "--configfile", str(config), "--quiet", "all"],
+                               str(cores), "--configfile", str(config), "--quiet", "all",
+                               # a seed is older than the tree's scripts: keep it by mtime
+                               *(["--rerun-triggers", "mtime"] if seed else [])],
                               env=_env(tree, hook), cwd=work, capture_output=True, text=True)
         wall = time.perf_counter() - t0
         after = resource.getrusage(resource.RUSAGE_CHILDREN)

@@ -18,6 +18,7 @@ rule regimes:
         log_path("regimes"),
     benchmark:
         bench_path("regimes")
+    priority: PRIORITY_PRODUCT
     threads: 1
     resources:
         mem_mb=1000,

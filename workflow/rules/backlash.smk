@@ -36,6 +36,7 @@ rule table1:
         log_path("table1"),
     benchmark:
         bench_path("table1"),
+    priority: PRIORITY_PRODUCT
     threads: 1
     resources:
         mem_mb=300,
@@ -59,6 +60,7 @@ rule fig03:
         log_path("fig03"),
     benchmark:
         bench_path("fig03"),
+    priority: PRIORITY_PRODUCT
     threads: 1
     resources:
         mem_mb=500,

@@ -66,6 +66,14 @@ def code_digest(*modules):
     return module_digest(*modules, package_dir=PACKAGE_DIR)
 
 
+# Scheduling (Snakemake starts the ready jobs of highest priority first): the two-thread
+# friction table while both cores are still free (else it waits for the last integration),
+# and every product (figure, table) as soon as its inputs exist, so that after the last
+# integration only its own products and the archive are left.
+PRIORITY_FIRST = 20
+PRIORITY_PRODUCT = 10
+
+
 def log_path(name):
     return f"{OUT}/logs/{name}.log"
 

@@ -41,6 +41,7 @@ rule bifurcation_points:
         log_path("bifurcation_points"),
     benchmark:
         bench_path("bifurcation_points"),
+    priority: PRIORITY_PRODUCT
     threads: 1
     resources:
         mem_mb=1000,

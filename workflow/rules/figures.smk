@@ -29,6 +29,7 @@ for _fig in ("fig09", "fig11", "fig13"):
             log_path(_fig),
         benchmark:
             bench_path(_fig),
+        priority: PRIORITY_PRODUCT
         threads: 1
         resources:
             mem_mb=1500,
@@ -62,6 +63,7 @@ for _fig in ("fig10", "fig12", "fig14"):
             log_path(_fig),
         benchmark:
             bench_path(_fig),
+        priority: PRIORITY_PRODUCT
         threads: 1
         resources:
             mem_mb=1500,

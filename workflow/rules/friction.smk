@@ -13,6 +13,7 @@ rule friction_table:
         log_path("friction_table"),
     benchmark:
         bench_path("friction_table")
+    priority: PRIORITY_FIRST
     threads: 2
     resources:
         mem_mb=1000,
@@ -36,6 +37,7 @@ rule fig06:
         log_path("fig06"),
     benchmark:
         bench_path("fig06"),
+    priority: PRIORITY_PRODUCT
     threads: 1
     resources:
         mem_mb=500,

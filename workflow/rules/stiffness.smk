@@ -36,6 +36,7 @@ rule fig08:
         log_path("fig08"),
     benchmark:
         bench_path("fig08"),
+    priority: PRIORITY_PRODUCT
     threads: 1
     resources:
         mem_mb=500,
