@@ -13,6 +13,7 @@ rule friction_table:
         log_path("friction_table"),
     benchmark:
         bench_path("friction_table")
+    priority: PRIORITY_FIRST
     threads: 2
     resources:
         mem_mb=1000,
@@ -34,6 +35,9 @@ rule fig06:
         code=code_digest("geardyn.plotting.fig06"),
     log:
         log_path("fig06"),
+    benchmark:
+        bench_path("fig06"),
+    priority: PRIORITY_PRODUCT
     threads: 1
     resources:
         mem_mb=500,

@@ -34,6 +34,9 @@ rule fig08:
         code=code_digest("geardyn.plotting.fig08"),
     log:
         log_path("fig08"),
+    benchmark:
+        bench_path("fig08"),
+    priority: PRIORITY_PRODUCT
     threads: 1
     resources:
         mem_mb=500,
