@@ -12,7 +12,11 @@ Measures, in one run on this machine:
      (16 continuation chains of consecutive sub-ranges with a 10-value warm-up overlap,
      advanced in lockstep), with the SIMD path (the default for batches) and the scalar one;
   4. ``--variants``: the cost of each friction model (docs/model.md) against eq. (37);
-  5. ``--before SRC [--rounds N]``: the default model's kernel (batch 1 scalar, batch 64
+  5. ``--alignment``: λ1 with the tangent started 10, 25, 50, 100 periods before the record
+     against the whole transient, on fig09b- and fig13b-like sweeps (config/config.yaml),
+     and the CPU time of the sweep of item 3 with the tangent over the whole transient and
+     over the default alignment;
+  6. ``--before SRC [--rounds N]``: the default model's kernel (batch 1 scalar, batch 64
      SIMD on 1 and 2 threads) of another source tree (e.g. the starting commit) and of
      this one, alternating in subprocesses of the same run (alone or after ``--variants``).
 """
@@ -42,7 +46,10 @@ from harness import best
 OUT = Path(__file__).resolve().parent / "results" / "dynamics.json"
 
 
-def kernel_ns_per_step(model, batch, periods, threads=1, lyapunov=False, simd=False):
+def kernel_ns_per_step(model, batch, periods, threads=1, lyapunov=False, simd=False,
+                       cpu=False):
+    """Best of 3: wall ns (with ``cpu``: process CPU ns, all threads summed) per RK4 step
+    per trajectory."""
     solver = {"steps_per_period": 256, "locate_crossings": True, "divergence_bound": 1e5,
               "batch_threads": threads}
     integ = Integrator(solver, simd=simd)
@@ -50,9 +57,16 @@ def kernel_ns_per_step(model, batch, periods, threads=1, lyapunov=False, simd=Fa
     prep = integ.prepare(models)
     y0 = np.array([m.static_equilibrium() for m in models])
     integ.run(models, y0, 1, 1, prepared=prep, lyapunov=lyapunov)  # compile / warm
-    dt = best(lambda: integ.run(models, y0, periods // 2, periods // 2, prepared=prep,
-                                lyapunov=lyapunov), repeat=3)
+    run = lambda: integ.run(models, y0, periods // 2, periods // 2, prepared=prep,  # noqa: E731
+                            lyapunov=lyapunov)
+    dt = best(run, repeat=3) if not cpu else min(_cpu_seconds(run) for _ in range(3))
     return dt / (periods * 256 * batch) * 1e9
+
+
+def _cpu_seconds(fn):
+    t = time.process_time()
+    fn()
+    return time.process_time() - t
 
 
 def scipy_comparison(model, periods=3):
@@ -89,18 +103,55 @@ def scipy_comparison(model, periods=3):
 
 
 def sweep_benchmark(model, points=1000, chains=16, overlap=10, transient=500, record=200,
-                    lyapunov=False, simd=None):
-    values = np.linspace(0.5, 3.5, points)
+                    lyapunov=False, simd=None, alignment=None, parameter="omega",
+                    span=(0.5, 3.5), cpu=False):
+    """Wall (or with ``cpu`` process CPU) seconds of the sweep and the values integrated;
+    ``alignment``: solver.lyapunov_alignment_periods (None: the schema default)."""
+    values = np.linspace(*span, points)
     edges = np.linspace(0, points, chains + 1).round().astype(int)
     plans = [list(values[max(0, a - overlap):b]) for a, b in zip(edges[:-1], edges[1:])]
     solver = {"steps_per_period": 256, "locate_crossings": True, "divergence_bound": 1e5,
               "transient_periods": transient, "recorded_periods": record,
               "batch_threads": 1, "lyapunov": lyapunov}
-    run_chains(model, "omega", [p[:2] for p in plans], dict(solver, transient_periods=1,
-                                                             recorded_periods=1), simd=simd)
-    t = time.perf_counter()
-    run_chains(model, "omega", plans, solver, simd=simd)
-    return time.perf_counter() - t, sum(len(p) for p in plans)
+    if alignment is not None:
+        solver["lyapunov_alignment_periods"] = alignment
+    run_chains(model, parameter, [p[:2] for p in plans], dict(solver, transient_periods=1,
+                                                               recorded_periods=1), simd=simd)
+    clock = time.process_time if cpu else time.perf_counter
+    t = clock()
+    out = run_chains(model, parameter, plans, solver, simd=simd)
+    dt = clock() - t
+    lle = np.concatenate([[v[3] for v in chain[min(overlap, a):]]
+                          for chain, a in zip(out, edges[:-1])])
+    return dt, sum(len(p) for p in plans), lle
+
+
+ALIGNMENT_SWEEPS = {  # config/config.yaml: fig09b (Ω, μ0 = 0.05), fig13b (μ0 at Ω = 2.4, ζ = 0.07)
+    "fig09b": ("omega", (0.5, 3.5), {"friction_coefficient": 0.05}),
+    "fig13b": ("friction_coefficient", (0.0, 1.0), {"omega": 2.4, "mesh_damping_ratio": 0.07}),
+}
+
+
+def alignment_study(model, points, alignments=(10, 25, 50, 100), tol=1e-2, transient=500):
+    """max |Δλ1| against the tangent over the whole transient and the values whose regime
+    reading |λ1| ≤ ``tol`` (analysis.lle_tol) changes, per sweep and alignment."""
+    rows = []
+    for name, (param, span, scalars) in ALIGNMENT_SWEEPS.items():
+        m = model.with_scalars(scalars)
+        _, _, ref = sweep_benchmark(m, points=points, lyapunov=True, alignment=transient,
+                                    parameter=param, span=span)
+        for a in alignments:
+            _, _, lle = sweep_benchmark(m, points=points, lyapunov=True, alignment=a,
+                                        parameter=param, span=span)
+            d = np.abs(lle - ref)
+            rows.append({"sweep": name, "alignment": a, "values": len(ref),
+                         "max_abs_dlle": float(np.nanmax(d)),
+                         "median_abs_dlle": float(np.nanmedian(d)),
+                         "neutral_flips": int(np.sum((np.abs(lle) <= tol) != (np.abs(ref) <= tol))),
+                         "sign_flips": int(np.sum((lle > tol) != (ref > tol))),
+                         "nan_mismatch": int(np.sum(np.isnan(lle) != np.isnan(ref)))})
+            print(rows[-1])
+    return rows
 
 
 FRICTION_MODELS = {
@@ -118,10 +169,13 @@ from bench_dynamics import kernel_ns_per_step
 from geardyn.config import load_config
 from geardyn.dynamics.parameters import GearModel
 m = GearModel.from_config(load_config()).with_scalar("friction_coefficient", 0.05)
-print(json.dumps({{"batch 1": kernel_ns_per_step(m, batch=1, periods={periods}),
-                  "batch 64": kernel_ns_per_step(m, batch=64, periods={periods}, simd=True),
+print(json.dumps({{"batch 1": kernel_ns_per_step(m, batch=1, periods={periods}, cpu=True),
+                  "batch 1 + tangent": kernel_ns_per_step(m, batch=1, periods={periods},
+                                                          lyapunov=True, cpu=True),
+                  "batch 64": kernel_ns_per_step(m, batch=64, periods={periods}, simd=True,
+                                                 cpu=True),
                   "batch 64, 2 threads": kernel_ns_per_step(m, batch=64, periods={periods},
-                                                            threads=2, simd=True)}}))
+                                                            threads=2, simd=True, cpu=True)}}))
 """
 
 
@@ -137,9 +191,10 @@ def friction_model_costs(model, periods):
 
 
 def before_after(src_before: str, periods: int, rounds: int = 2):
-    """The default model's kernel (batch 1 scalar; batch 64 SIMD on 1 and 2 threads) of
-    ``src_before`` and of this tree, alternating (A B A B) so that machine load hits both
-    alike."""
+    """The default model's kernel (batch 1 scalar, plain and with the tangent; batch 64
+    SIMD on 1 and 2 threads) of ``src_before`` and of this tree, alternating (A B A B) so
+    that machine load hits both alike; process CPU ns per step per trajectory (2 threads:
+    both threads' CPU summed, so twice the wall time on an idle machine)."""
     here = str(Path(__file__).resolve().parents[1] / "src")
     bench = str(Path(__file__).resolve().parent)
     code = _TREE_SNIPPET.format(bench=bench, periods=periods)
@@ -164,7 +219,22 @@ def main():
                     help="the default kernel of the tree SRC (its src/) against this one "
                          "(alone: only that; with --variants: after the friction models)")
     ap.add_argument("--rounds", type=int, default=2, help="A/B rounds of --before")
+    ap.add_argument("--alignment", action="store_true",
+                    help="only the Lyapunov alignment study and its saving (item 5)")
+    ap.add_argument("--points", type=int, default=1000, help="values per sweep of --alignment")
     args = ap.parse_args()
+    if args.alignment:
+        model = GearModel.from_config(load_config())
+        res = {"date": time.strftime("%Y-%m-%d %H:%M"), "load_average": os.getloadavg(),
+               "alignment": alignment_study(model, args.points)}
+        for label, a in (("whole transient", 500), ("default alignment", None)):
+            dt, n, _ = sweep_benchmark(model, lyapunov=True, alignment=a, cpu=True)
+            res[f"sweep_cpu_seconds_{label.replace(' ', '_')}"] = dt
+            print(f"1000-value Ω sweep + Lyapunov, 16 lanes, one core, tangent over the "
+                  f"{label}: {dt:.1f} s CPU ({n} values)")
+        res["load_average_end"] = os.getloadavg()
+        _append(res)
+        return
     if args.before and not args.variants:
         periods = 20 if args.quick else 200
         res = {"date": time.strftime("%Y-%m-%d %H:%M"), "load_average": os.getloadavg(),
@@ -219,7 +289,7 @@ def main():
     if not args.quick:
         for simd in (True, False):
             for lyap in (False, True):
-                dt, n = sweep_benchmark(model, lyapunov=lyap, simd=simd)
+                dt, n, _ = sweep_benchmark(model, lyapunov=lyap, simd=simd)
                 key = ("sweep_1000x700x256_one_core" + ("_with_lyapunov" if lyap else "")
                        + ("" if simd else "_scalar_kernel"))
                 res[key] = {"seconds": dt, "integrated_values": n}

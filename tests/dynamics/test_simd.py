@@ -14,11 +14,11 @@ SOLVER = {"steps_per_period": 256, "locate_crossings": True, "divergence_bound":
 N_T, N_R = 20, 5
 
 
-def _outputs(fn, y0, prepared, lyapunov, record, *extra):
+def _outputs(fn, y0, prepared, lyapunov, record, *extra, n_t=N_T, start=0):
     _, tab, h, par = prepared
     y = y0.copy()
     out = kernel.allocate_outputs(len(y0), N_R, h.shape[1], record, lyapunov)
-    fn(y, tab, h, par, N_T, N_R, True, SOLVER["divergence_bound"], *out, *extra)
+    fn(y, tab, h, par, n_t, N_R, start, True, SOLVER["divergence_bound"], *out, *extra)
     return (y,) + out
 
 
@@ -67,6 +67,43 @@ def test_simd_integrator_equals_scalar_one_by_one(batch):
         one = integ.run([ms[b]], y0[b:b + 1], N_T, N_R, lyapunov=True)
         np.testing.assert_array_equal(one.poincare[0], both.poincare[b])
         np.testing.assert_array_equal(one.lle[0], both.lle[b])
+
+
+def test_tangent_window(batch):
+    """The tangent started at period s of the transient: the states and every output but λ1
+    are those of the whole-transient tangent (the state arithmetic does not use it), and λ1
+    is exactly that of a run whose transient begins at period s (a fresh unit tangent
+    vector there), for the scalar and the SIMD drivers alike."""
+    ms, y0, prep = batch
+    n, s = len(ms), 13
+    whole = _outputs(kernel.integrate_block, y0, prep, True, True, 0, n)
+    window = _outputs(kernel.integrate_block, y0, prep, True, True, 0, n, start=s)
+    for k in (0, 1, 2, 3, 4, 5):  # state, Poincaré, statistics, status, trajectory, force
+        np.testing.assert_array_equal(window[k], whole[k])
+    assert np.any(window[6] != whole[6])  # λ1 does see the shorter alignment
+    head = _outputs(kernel.integrate_block, y0, prep, False, False, 0, n, n_t=s - N_R)  # s periods
+    tail = _outputs(kernel.integrate_block, head[0], prep, True, True, 0, n, n_t=N_T - s)
+    _assert_same(window, tail)
+    for lanes in (0, 4, 8, 16):
+        _assert_same(window, _outputs(kernel.integrate_simd_block, y0, prep, True, True,
+                                      0, n, lanes, start=s))
+    _assert_same(window, _outputs(kernel.integrate_simd_parallel, y0, prep, True, True, 8,
+                                  start=s))
+
+
+def test_integrator_alignment_setting(batch):
+    """solver.lyapunov_alignment_periods: the tangent starts that many periods before the
+    record, at period 0 if the transient is shorter (so a record extension, transient 0,
+    and an alignment ≥ the transient are the whole-transient tangent)."""
+    ms, y0, prep = batch
+    n = len(ms)
+    for align, start in ((7, N_T - 7), (N_T, 0), (10 * N_T, 0)):
+        res = Integrator(dict(SOLVER, lyapunov_alignment_periods=align)).run(
+            ms, y0, N_T, N_R, record_trajectory=True, prepared=prep, lyapunov=True)
+        ref = _outputs(kernel.integrate_block, y0, prep, True, True, 0, n, start=start)
+        for k, name in enumerate(("state", "poincare", "stats", "status", "trajectory",
+                                  "force", "lle")):
+            np.testing.assert_array_equal(getattr(res, name), ref[k])
 
 
 def test_simd_divergence_equals_scalar(model):

@@ -21,7 +21,7 @@ import numpy as np
 from numba.core import types
 from numba.extending import overload
 
-from .crossing import _step
+from .crossing import _step_nodes
 from .rhs import _JIT, _force, _node, _params
 
 # statistics columns
@@ -39,7 +39,10 @@ def kernel_model(name, module, params, tangent0, step, normalised):
     specialisations find it) carries the model's jitted parts, with these signatures:
     ``params(kind, par, b)`` → constants of trajectory b; ``tangent0(kind)`` → the
     initial tangent vector (a tuple; its length is the model's); ``step(kind, y, v,
-    tangent, locate, tab, i, h, p, b)`` → (y, v) after grid step i; ``normalised(kind,
+    tangent, locate, tab, i, h, p, b, q0, qm, q1)`` → (y, v) after grid step i, where
+    q0, qm, q1 are the step's first five table columns at its three nodes (loaded by the
+    loop, which reuses q1 for its statistics; a model that reads its own may ignore
+    them: unused loads are dropped by LLVM); ``normalised(kind,
     v)`` → (‖v‖, v/‖v‖), written out per component (a loop over a tuple would keep the
     loop-carried v in memory).  Tables hold k̄ and b̄_h in the columns of :mod:`.tables`."""
     cls = namedtuple(name, (), module=module)
@@ -56,7 +59,7 @@ def _model_tangent0(kind):
     raise NotImplementedError
 
 
-def _model_step(kind, y, v, tangent, locate, tab, i, h, p, b):
+def _model_step(kind, y, v, tangent, locate, tab, i, h, p, b, q0, qm, q1):
     raise NotImplementedError
 
 
@@ -81,7 +84,7 @@ def _ov_tangent0(kind):
 
 
 @overload(_model_step, inline="always")
-def _ov_step(kind, y, v, tangent, locate, tab, i, h, p, b):
+def _ov_step(kind, y, v, tangent, locate, tab, i, h, p, b, q0, qm, q1):
     if _is_model(kind):
         return kind.instance_class.step
 
@@ -134,9 +137,9 @@ def _record_section(y, b, rec, n_steps, record_traj, tab, p, poincare, traj, tra
 
 
 @nb.njit(**_JIT)
-def _integrate_one(kind, Y, tab, h, par, n_transient, n_record, locate, bound,
-                   poincare, stats, status, traj, traj_force, lle, b):
-    """The whole time loop of trajectory b of model ``kind`` (see :func:`integrate_block`)."""
+def _integrate_one(kind, Y, tab, h, par, n_transient, n_record, tangent_start, locate,
+                   bound, poincare, stats, status, traj, traj_force, lle, b):
+    """The whole time loop of trajectory b of model ``kind`` (see :func:`drive_block`)."""
     n_steps = h.shape[1]
     tangent = lle.shape[0] > 0
     record_traj = traj.shape[1] > 0
@@ -149,14 +152,18 @@ def _integrate_one(kind, Y, tab, h, par, n_transient, n_record, locate, bound,
     status[b] = STATUS_OK
     for period in range(n_transient + n_record):
         rec = period - n_transient
+        # the tangent runs from period tangent_start on; the state never depends on it
+        tan = tangent and period >= tangent_start
         if rec >= 0:
             _record_section(y, b, rec, n_steps, record_traj, tab, p, poincare, traj,
                             traj_force)
         for i in range(n_steps):
             hi = h[b, i]
-            y, v = _model_step(kind, y, v, tangent, locate, tab, i, hi, p, b)
+            # the nodes loaded here, not in the step: q1 stays in registers for the
+            # statistics (reloading it after the step cost ~6 ns per step)
+            q0, qm, q1 = _node(tab, i, 0, b), _node(tab, i, 1, b), _node(tab, i, 2, b)
+            y, v = _model_step(kind, y, v, tan, locate, tab, i, hi, p, b, q0, qm, q1)
             if rec >= 0:
-                q1 = _node(tab, i, 2, b)
                 delta = y[0] + y[2] - y[4]
                 f = _force(y, q1, p)
                 x_min = min(x_min, y[0])
@@ -175,7 +182,7 @@ def _integrate_one(kind, Y, tab, h, par, n_transient, n_record, locate, bound,
                     for k in range(10):
                         traj[b, j, k] = y[k]
                     traj_force[b, j] = f
-        if tangent:  # renormalise once per period (Benettin)
+        if tan:  # renormalise once per period (Benettin)
             norm, v = _model_normalised(kind, v)
             if rec >= 0:
                 log_growth += np.log(norm)
@@ -194,7 +201,7 @@ def _integrate_one(kind, Y, tab, h, par, n_transient, n_record, locate, bound,
 
 
 @nb.njit(**_JIT)
-def drive_block(kind, Y, tab, h, par, n_transient, n_record, locate, bound,
+def drive_block(kind, Y, tab, h, par, n_transient, n_record, tangent_start, locate, bound,
                 poincare, stats, status, traj, traj_force, lle, b0, b1):
     """Advance trajectories b0 ≤ b < b1 of model ``kind``, one after the other, in one
     thread.
@@ -204,23 +211,25 @@ def drive_block(kind, Y, tab, h, par, n_transient, n_record, locate, bound,
     stats : (B, N_STATS) out.  status : (B,) int8 out.  traj : (B, T, 10) with
     T = n_record·N + 1, or T = 0; traj_force : (B, T).  lle : (B,) out, or size 0: the
     largest Lyapunov exponent of the coupled δ-subsystem per mesh period over the recorded
-    periods, from a tangent vector renormalised every period (Benettin).  A diverged
+    periods, from a tangent vector renormalised every period (Benettin) that starts (unit,
+    fresh per trajectory) at period ``tangent_start`` (0 ≤ tangent_start ≤ n_transient:
+    the alignment before the record; the states do not depend on it).  A diverged
     trajectory is frozen (state zeroed, NaN records) at the end of the period it
     diverged in.
     """
     for b in range(b0, b1):
-        _integrate_one(kind, Y, tab, h, par, n_transient, n_record, locate, bound,
-                       poincare, stats, status, traj, traj_force, lle, b)
+        _integrate_one(kind, Y, tab, h, par, n_transient, n_record, tangent_start, locate,
+                       bound, poincare, stats, status, traj, traj_force, lle, b)
 
 
 @nb.njit(parallel=True, **_JIT)
-def drive_parallel(kind, Y, tab, h, par, n_transient, n_record, locate, bound,
-                   poincare, stats, status, traj, traj_force, lle, block):
+def drive_parallel(kind, Y, tab, h, par, n_transient, n_record, tangent_start, locate,
+                   bound, poincare, stats, status, traj, traj_force, lle, block):
     """:func:`drive_block` over blocks of ``block`` trajectories in parallel threads."""
     n = Y.shape[0]
     for k in nb.prange((n + block - 1) // block):
-        drive_block(kind, Y, tab, h, par, n_transient, n_record, locate, bound,
-                    poincare, stats, status, traj, traj_force, lle, k * block,
+        drive_block(kind, Y, tab, h, par, n_transient, n_record, tangent_start, locate,
+                    bound, poincare, stats, status, traj, traj_force, lle, k * block,
                     min(n, (k + 1) * block))
 
 
@@ -235,8 +244,8 @@ def _default_tangent0(kind):
     return (c, c, c, c, c, c)
 
 
-def _default_step(kind, y, v, tangent, locate, tab, i, h, p, b):
-    return _step(y, v, tangent, locate, tab, i, h, p, b)
+def _default_step(kind, y, v, tangent, locate, tab, i, h, p, b, q0, qm, q1):
+    return _step_nodes(y, v, tangent, locate, tab, i, h, p, b, q0, qm, q1)
 
 
 def _default_normalised(kind, v):

@@ -139,7 +139,7 @@ def _lanes_accept(w, record, W):
 
 
 @nb.njit(**_JIT)
-def _integrate_lanes(Y, tab, h, par, n_transient, n_record, locate, bound,
+def _integrate_lanes(Y, tab, h, par, n_transient, n_record, tangent_start, locate, bound,
                      poincare, stats, status, traj, traj_force, lle, b0, b1, W):
     """The whole time loop of trajectories b0 ≤ b < b1 ≤ b0 + W in lockstep (lanes
     past b1 are padding: copies of b1 − 1 whose results are discarded)."""
@@ -173,6 +173,10 @@ def _integrate_lanes(Y, tab, h, par, n_transient, n_record, locate, bound,
             status[b] = STATUS_OK
     for period in range(n_transient + n_record):
         rec = period - n_transient
+        tan = tangent and period >= tangent_start  # as the scalar driver
+        if tan and period == tangent_start:  # rows V are stale after plain steps
+            for j in range(6 * W):
+                w[_R_V * W + j] = c
         if rec >= 0:
             for l in range(nl):
                 if active[l]:
@@ -181,7 +185,7 @@ def _integrate_lanes(Y, tab, h, par, n_transient, n_record, locate, bound,
         for i in range(n_steps):
             for j in range(16 * W):  # this step's node coefficients and step lengths
                 w[_R_Q * W + j] = tabl[i, j]
-            if tangent:
+            if tan:
                 _lanes_rk4_tangent(w, W)
             else:
                 _lanes_rk4(w, W)
@@ -195,7 +199,7 @@ def _integrate_lanes(Y, tab, h, par, n_transient, n_record, locate, bound,
                         q0, q1 = _node(tab, i, 0, b), _node(tab, i, 2, b)
                         theta = _first_crossing(y, yn, q0, q1, h[b, i], p)
                         if theta > 0.0:
-                            yn, vn = _split_step(y, _w6(w, _R_V, l, W), tangent, theta, tab, i,
+                            yn, vn = _split_step(y, _w6(w, _R_V, l, W), tan, theta, tab, i,
                                                  h[b, i], p, b)
                             for k in range(10):
                                 w[(_R_YN + k) * W + l] = yn[k]
@@ -211,7 +215,7 @@ def _integrate_lanes(Y, tab, h, par, n_transient, n_record, locate, bound,
                         traj_force[b0 + l, j] = w[_R_FORCE * W + l]
         any_active = False
         for l in range(W):
-            if tangent:  # renormalise once per period (Benettin)
+            if tan:  # renormalise once per period (Benettin)
                 v = _w6(w, _R_V, l, W)
                 norm = np.sqrt(v[0] ** 2 + v[1] ** 2 + v[2] ** 2 + v[3] ** 2 + v[4] ** 2
                                + v[5] ** 2)
@@ -246,7 +250,7 @@ def _integrate_lanes(Y, tab, h, par, n_transient, n_record, locate, bound,
 
 
 @nb.njit(**_JIT)
-def integrate_simd_block(Y, tab, h, par, n_transient, n_record, locate, bound,
+def integrate_simd_block(Y, tab, h, par, n_transient, n_record, tangent_start, locate, bound,
                          poincare, stats, status, traj, traj_force, lle, b0, b1, lanes=0):
     """As :func:`integrate_block` (same arguments, bit-identical results), with the
     trajectories advanced in lockstep groups of 16, 8 or 4 lanes, the RK4 vectorised
@@ -258,30 +262,31 @@ def integrate_simd_block(Y, tab, h, par, n_transient, n_record, locate, bound,
         r = b1 - g
         if lanes == 16 or (lanes == 0 and r >= 16):
             n = min(r, 16)
-            _integrate_lanes(Y, tab, h, par, n_transient, n_record, locate, bound,
-                             poincare, stats, status, traj, traj_force, lle, g, g + n, 16)
+            _integrate_lanes(Y, tab, h, par, n_transient, n_record, tangent_start, locate,
+                             bound, poincare, stats, status, traj, traj_force, lle, g, g + n, 16)
         elif lanes == 8 or (lanes == 0 and r >= 5):
             n = min(r, 8)
-            _integrate_lanes(Y, tab, h, par, n_transient, n_record, locate, bound,
-                             poincare, stats, status, traj, traj_force, lle, g, g + n, 8)
+            _integrate_lanes(Y, tab, h, par, n_transient, n_record, tangent_start, locate,
+                             bound, poincare, stats, status, traj, traj_force, lle, g, g + n, 8)
         elif lanes == 4 or (lanes == 0 and r >= 2):
             n = min(r, 4)
-            _integrate_lanes(Y, tab, h, par, n_transient, n_record, locate, bound,
-                             poincare, stats, status, traj, traj_force, lle, g, g + n, 4)
+            _integrate_lanes(Y, tab, h, par, n_transient, n_record, tangent_start, locate,
+                             bound, poincare, stats, status, traj, traj_force, lle, g, g + n, 4)
         else:
             n = 1
-            _integrate_one(DEFAULT, Y, tab, h, par, n_transient, n_record, locate, bound,
-                           poincare, stats, status, traj, traj_force, lle, g)
+            _integrate_one(DEFAULT, Y, tab, h, par, n_transient, n_record, tangent_start,
+                           locate, bound, poincare, stats, status, traj, traj_force, lle, g)
         g += n
 
 
 @nb.njit(parallel=True, **_JIT)
-def integrate_simd_parallel(Y, tab, h, par, n_transient, n_record, locate, bound,
-                            poincare, stats, status, traj, traj_force, lle, block, lanes=0):
+def integrate_simd_parallel(Y, tab, h, par, n_transient, n_record, tangent_start, locate,
+                            bound, poincare, stats, status, traj, traj_force, lle, block,
+                            lanes=0):
     """:func:`integrate_simd_block` over blocks of ``block`` trajectories in parallel threads."""
     n = Y.shape[0]
     n_blocks = (n + block - 1) // block
     for k in nb.prange(n_blocks):
-        integrate_simd_block(Y, tab, h, par, n_transient, n_record, locate, bound,
-                             poincare, stats, status, traj, traj_force, lle, k * block,
+        integrate_simd_block(Y, tab, h, par, n_transient, n_record, tangent_start, locate,
+                             bound, poincare, stats, status, traj, traj_force, lle, k * block,
                              min(n, (k + 1) * block), lanes)

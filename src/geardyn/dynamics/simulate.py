@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 from typing import Mapping, Sequence
 
@@ -32,7 +33,8 @@ class Integrator:
     Parameters
     ----------
     solver : the ``solver`` config section (steps_per_period, locate_crossings,
-        divergence_bound, batch_threads).
+        divergence_bound, batch_threads, lyapunov_alignment_periods; a key left out takes
+        its schema default).
     simd : kernel path.  None (default): the SIMD lane blocks
         (:func:`kernel.integrate_simd_block`) for batches of more than one trajectory, the
         scalar kernel for a single one; True / False force one path.  Both give the same
@@ -45,6 +47,8 @@ class Integrator:
         self.locate = bool(solver["locate_crossings"])
         self.bound = float(solver["divergence_bound"])
         self.threads = int(solver.get("batch_threads", 1))
+        self.alignment = int(solver.get("lyapunov_alignment_periods",
+                                        _solver_default("lyapunov_alignment_periods")))
 
     def prepare(self, models: Sequence[GearModel]):
         """Tables (B, N, 3, Q), steps (B, N) and parameters (B, 16) of the batch."""
@@ -68,25 +72,30 @@ class Integrator:
     def run(self, models: Sequence[GearModel], initial: np.ndarray, n_transient: int,
             n_record: int, record_trajectory: bool = False, prepared=None,
             lyapunov: bool = False) -> BatchResult:
-        """Integrate every model from ``initial`` (B, 10) over the given mesh periods."""
+        """Integrate every model from ``initial`` (B, 10) over the given mesh periods.
+
+        With ``lyapunov`` the tangent vector starts ``lyapunov_alignment_periods`` before
+        the record (at period 0 if the transient is shorter)."""
         grid, tab, h, par = prepared if prepared is not None else self.prepare(models)
         n_batch = len(models)
         y = np.ascontiguousarray(np.asarray(initial, dtype=np.float64).reshape(n_batch, 10).copy())
         poincare, stats, status, traj, force, lle = kernel.allocate_outputs(
             n_batch, n_record, h.shape[1], record_trajectory, lyapunov)
         simd = n_batch > 1 if self.simd is None else self.simd
+        start = max(0, n_transient - self.alignment)
         if par.shape[1] == variants.N_PARAMS:
             if self.threads > 1 and n_batch > 1:
                 import numba
 
                 numba.set_num_threads(min(self.threads, numba.config.NUMBA_NUM_THREADS))
-                variants.integrate_parallel(y, tab, h, par, n_transient, n_record, self.locate,
-                                            self.bound, poincare, stats, status, traj, force,
-                                            lle, max(1, -(-n_batch // self.threads)))
+                variants.integrate_parallel(y, tab, h, par, n_transient, n_record, start,
+                                            self.locate, self.bound, poincare, stats, status,
+                                            traj, force, lle,
+                                            max(1, -(-n_batch // self.threads)))
             else:
-                variants.integrate_block(y, tab, h, par, n_transient, n_record, self.locate,
-                                         self.bound, poincare, stats, status, traj, force, lle,
-                                         0, n_batch)
+                variants.integrate_block(y, tab, h, par, n_transient, n_record, start,
+                                         self.locate, self.bound, poincare, stats, status, traj,
+                                         force, lle, 0, n_batch)
         elif self.threads > 1 and n_batch > 1:
             import numba
 
@@ -95,14 +104,22 @@ class Integrator:
             if simd:  # whole 8-lane groups per thread
                 block = -(-block // 8) * 8
             run = kernel.integrate_simd_parallel if simd else kernel.integrate_parallel
-            run(y, tab, h, par, n_transient, n_record, self.locate, self.bound, poincare,
-                stats, status, traj, force, lle, block)
+            run(y, tab, h, par, n_transient, n_record, start, self.locate, self.bound,
+                poincare, stats, status, traj, force, lle, block)
         else:
             run = kernel.integrate_simd_block if simd else kernel.integrate_block
-            run(y, tab, h, par, n_transient, n_record, self.locate, self.bound, poincare,
-                stats, status, traj, force, lle, 0, n_batch)
+            run(y, tab, h, par, n_transient, n_record, start, self.locate, self.bound,
+                poincare, stats, status, traj, force, lle, 0, n_batch)
         lle_out = lle if lyapunov else np.full(n_batch, np.nan)
         return BatchResult(y, poincare, stats, status, traj, force, lle_out, grid)
+
+
+@functools.cache
+def _solver_default(key: str):
+    """The schema default of ``solver.<key>`` (for solver mappings built by hand)."""
+    from ..config import schema_leaves
+
+    return next(leaf["default"] for leaf in schema_leaves() if leaf["key"] == f"solver.{key}")
 
 
 def solver_settings(config: Mapping) -> dict:
