@@ -132,13 +132,6 @@ def _step(y, v, tangent, locate, tab, i, h, p, b):
     """Grid step i of trajectory b as the time loop takes it: one RK4 step (with the
     tangent vector ``v`` if ``tangent``), redone in pieces if it crosses a dead zone."""
     q0, qm, q1 = _node(tab, i, 0, b), _node(tab, i, 1, b), _node(tab, i, 2, b)
-    return _step_nodes(y, v, tangent, locate, tab, i, h, p, b, q0, qm, q1)
-
-
-@nb.njit(inline="always", **_JIT)
-def _step_nodes(y, v, tangent, locate, tab, i, h, p, b, q0, qm, q1):
-    """:func:`_step` with the step's node coefficients q0, qm, q1 = ``_node(tab, i, 0…2, b)``
-    already loaded (the time loop reuses q1 for its statistics)."""
     if tangent:
         yn, vn = _rk4_tangent(y, v, h, q0, qm, q1, p)
     else:

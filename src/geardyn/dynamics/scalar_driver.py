@@ -21,7 +21,7 @@ import numpy as np
 from numba.core import types
 from numba.extending import overload
 
-from .crossing import _step_nodes
+from .crossing import _step
 from .rhs import _JIT, _force, _node, _params
 
 # statistics columns
@@ -39,10 +39,7 @@ def kernel_model(name, module, params, tangent0, step, normalised):
     specialisations find it) carries the model's jitted parts, with these signatures:
     ``params(kind, par, b)`` → constants of trajectory b; ``tangent0(kind)`` → the
     initial tangent vector (a tuple; its length is the model's); ``step(kind, y, v,
-    tangent, locate, tab, i, h, p, b, q0, qm, q1)`` → (y, v) after grid step i, where
-    q0, qm, q1 are the step's first five table columns at its three nodes (loaded by the
-    loop, which reuses q1 for its statistics; a model that reads its own may ignore
-    them: unused loads are dropped by LLVM); ``normalised(kind,
+    tangent, locate, tab, i, h, p, b)`` → (y, v) after grid step i; ``normalised(kind,
     v)`` → (‖v‖, v/‖v‖), written out per component (a loop over a tuple would keep the
     loop-carried v in memory).  Tables hold k̄ and b̄_h in the columns of :mod:`.tables`."""
     cls = namedtuple(name, (), module=module)
@@ -59,7 +56,7 @@ def _model_tangent0(kind):
     raise NotImplementedError
 
 
-def _model_step(kind, y, v, tangent, locate, tab, i, h, p, b, q0, qm, q1):
+def _model_step(kind, y, v, tangent, locate, tab, i, h, p, b):
     raise NotImplementedError
 
 
@@ -84,7 +81,7 @@ def _ov_tangent0(kind):
 
 
 @overload(_model_step, inline="always")
-def _ov_step(kind, y, v, tangent, locate, tab, i, h, p, b, q0, qm, q1):
+def _ov_step(kind, y, v, tangent, locate, tab, i, h, p, b):
     if _is_model(kind):
         return kind.instance_class.step
 
@@ -159,11 +156,9 @@ def _integrate_one(kind, Y, tab, h, par, n_transient, n_record, tangent_start, l
                             traj_force)
         for i in range(n_steps):
             hi = h[b, i]
-            # the nodes loaded here, not in the step: q1 stays in registers for the
-            # statistics (reloading it after the step cost ~6 ns per step)
-            q0, qm, q1 = _node(tab, i, 0, b), _node(tab, i, 1, b), _node(tab, i, 2, b)
-            y, v = _model_step(kind, y, v, tan, locate, tab, i, hi, p, b, q0, qm, q1)
+            y, v = _model_step(kind, y, v, tan, locate, tab, i, hi, p, b)
             if rec >= 0:
+                q1 = _node(tab, i, 2, b)
                 delta = y[0] + y[2] - y[4]
                 f = _force(y, q1, p)
                 x_min = min(x_min, y[0])
@@ -244,8 +239,8 @@ def _default_tangent0(kind):
     return (c, c, c, c, c, c)
 
 
-def _default_step(kind, y, v, tangent, locate, tab, i, h, p, b, q0, qm, q1):
-    return _step_nodes(y, v, tangent, locate, tab, i, h, p, b, q0, qm, q1)
+def _default_step(kind, y, v, tangent, locate, tab, i, h, p, b):
+    return _step(y, v, tangent, locate, tab, i, h, p, b)
 
 
 def _default_normalised(kind, v):

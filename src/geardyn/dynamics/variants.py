@@ -216,8 +216,8 @@ def _variant_tangent0(kind):
     return (c, c, c, c, c, c, 0.0, 0.0, 0.0, 0.0)
 
 
-def _variant_step(kind, y, v, tangent, locate, tab, i, h, p, b, q0, qm, q1):
-    return _step(y, v, tangent, locate, h, tab[b, i], p)  # its own coefficients
+def _variant_step(kind, y, v, tangent, locate, tab, i, h, p, b):
+    return _step(y, v, tangent, locate, h, tab[b, i], p)
 
 
 def _variant_normalised(kind, v):
