@@ -35,24 +35,23 @@ COUPLED = [STATE_NAMES.index(s) for s in COUPLED_STATES]
 EXTENSION_LANES = 64
 """Values advanced by one kernel call (four 16-lane SIMD groups; a finished value's slot
 is refilled at once; bounds the records held: 64 × 10 000 × 6 doubles = 31 MB)."""
-ALIGN_PERIODS = 64
-"""Mesh periods re-integrated before each piece of an extension: the kernel starts every
-call with a fresh tangent vector, so each piece starts this many periods before the end of
-the record so far (the stored record for the first piece), whose states it repeats to the
-bit, and the tangent is aligned there before its growth counts (as the sweep's transient
-aligns it).  λ1 over the pieces is then that of one integration up to a misalignment
-decaying like exp(−(λ1 − λ2) · 64) (measured: benchmarks/RESULTS.md, "Record extension")."""
-
-
 class _Extension:
     """One value's continuation: its record so far and where the next piece starts (the
-    Poincaré point ``transient`` periods before the end of the record so far)."""
+    Poincaré point ``transient`` periods before the end of the record so far).
+
+    The kernel starts every call with a fresh tangent vector, so each piece starts
+    ``align`` periods (``solver.lyapunov_alignment_periods``, the sweeps' alignment
+    window) before the end of the record so far (the stored record for the first piece),
+    whose states it repeats to the bit, and the tangent aligns there before its growth
+    counts.  λ1 over the pieces is then that of one integration up to a misalignment
+    decaying like exp(−(λ1 − λ2) · align) (benchmarks/RESULTS.md, "Record extension")."""
 
     def __init__(self, index: int, points, final_state, n_distinct: int, longest: int,
-                 tables):
+                 tables, align: int):
         self.index, self.n_distinct, self.final_state = index, n_distinct, final_state
         self.tables = tables           # the kernel's (tab, h, par) of this value
-        self.transient = min(ALIGN_PERIODS, len(points))
+        self.align = align
+        self.transient = min(align, len(points))
         self.start = np.array(points[len(points) - self.transient], dtype=float)
         self.record = np.empty((longest, len(COUPLED)))
         self.periods, self.growth, self.lle, self.step, self.diverged = 0, 0.0, 0.0, 0, False
@@ -100,7 +99,8 @@ def analyse_values(models: Sequence[GearModel], final_states, poincare, lle, sta
         while queue and len(pool) < EXTENSION_LANES:
             b = queue.popleft()
             pool.append(_Extension(b, poincare[b], final_states[b], inds[b].n_distinct,
-                                   lengths[-1], [a[slot[b]:slot[b] + 1] for a in tables]))
+                                   lengths[-1], [a[slot[b]:slot[b] + 1] for a in tables],
+                                   integ.alignment))
         # one kernel call advances the values whose next piece is the commonest
         keys = [(int(pieces[e.step]), e.transient) for e in pool]
         piece, n_align = max(sorted(set(keys)), key=keys.count)
@@ -135,7 +135,7 @@ def _advance(e: _Extension, res, j: int, piece: int) -> None:
     e.periods += piece
     e.step += 1
     e.diverged = bool(res.status[j] != 0)
-    e.transient = min(ALIGN_PERIODS, piece)
+    e.transient = min(e.align, piece)
     e.start = np.array(res.poincare[j][piece - e.transient], dtype=float)
 
 

@@ -12,10 +12,11 @@ from typing import Mapping
 
 from ..stage import Output, Stage, open_inputs, write_output
 
+from .evaluate import EVALUATION_SECTIONS
+
 
 def _evaluation_slice(config: Mapping) -> dict:
     from ..config import subtree
-    from .evaluate import EVALUATION_SECTIONS   # here: it imports numba and xarray
 
     out = subtree(config, *EVALUATION_SECTIONS)
     sweeps = subtree(config, "sweeps")["sweeps"]  # with figure labels: they match statements
