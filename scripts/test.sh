@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
 # Run the whole test suite: the pinned environment (.venv), the system packages the
-# workflow tests need, then pytest (-k, -x and other pytest options pass through).
+# workflow tests need, then pytest (-k, -x and other pytest options pass through) in two
+# pytest-xdist workers, one per core of the 2-core machine it is sized for (a later -n
+# wins: -n 0 runs serially), each taking whole modules, and tests/workflow/ as one unit
+# (tests/conftest.py).
 #
 # System packages (Debian/Ubuntu, installed with apt-get only when running as root and
 # missing):
@@ -30,4 +33,4 @@ elif [[ $(id -u) -eq 0 ]]; then
     fi
 fi
 export PATH="$root/.venv/bin:$PATH"
-exec .venv/bin/python -m pytest "$@"
+exec .venv/bin/python -m pytest -n 2 --dist loadscope --no-loadscope-reorder "$@"

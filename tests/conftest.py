@@ -8,6 +8,40 @@ import pytest
 
 REPO = Path(__file__).resolve().parents[1]
 
+# pytest-xdist (scripts/test.sh: -n 2 --dist loadscope --no-loadscope-reorder). Its work
+# units are modules, except that tests/workflow/ is one unit: its tests share one session
+# copy of the repository and the Snakemake runs in it (tests/workflow/conftest.py), which a
+# second worker would make and run again.
+WORKFLOW_DIR = "tests/workflow/"
+
+
+def _work_unit(nodeid: str) -> str:
+    path = nodeid.split("::")[0]
+    return WORKFLOW_DIR if path.startswith(WORKFLOW_DIR) else path
+
+
+@pytest.hookimpl(optionalhook=True)  # an xdist hook: without xdist, never called
+def pytest_xdist_make_scheduler(config, log):
+    if config.getoption("dist") != "loadscope":
+        return None
+    from xdist.scheduler import LoadScopeScheduling
+
+    class WorkflowAsOneUnit(LoadScopeScheduling):
+        def _split_scope(self, nodeid: str) -> str:
+            return _work_unit(nodeid)
+
+    return WorkflowAsOneUnit(config, log)
+
+
+def pytest_collection_modifyitems(config, items):
+    """In an xdist worker, send the longest units first (units are queued in collection
+    order): tests/workflow/, then the other modules that run Snakemake, then the rest."""
+    if not hasattr(config, "workerinput"):
+        return
+    snakemake = {_work_unit(item.nodeid) for item in items if item.get_closest_marker("workflow")}
+    items.sort(key=lambda item: (_work_unit(item.nodeid) != WORKFLOW_DIR,
+                                 _work_unit(item.nodeid) not in snakemake))
+
 
 @pytest.fixture(scope="session")
 def repo() -> Path:

@@ -11,6 +11,10 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
+pytestmark = pytest.mark.workflow
+
 BIN = Path(sys.executable).parent
 PRODUCTS = ("tables/calibration.csv", "tables/calibration_vs_paper.csv",
             "tables/calibration_sensitivity.csv", "calibration/calibrated.yaml",
