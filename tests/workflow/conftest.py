@@ -35,7 +35,9 @@ import yaml
 REPO = Path(__file__).resolve().parents[2]
 BIN = Path(sys.executable).parent
 CONFIG = "config/test.yaml"
-TIMEOUT = 600  # s, per snakemake call: a hang fails instead of blocking CI
+# s, per snakemake call: a hang fails instead of blocking CI. The reference run takes ~4 min
+# alone on two cores; the other xdist worker and a shared machine can triple that.
+TIMEOUT = 1200
 
 
 def copy_env(repo: Path) -> dict[str, str]:
