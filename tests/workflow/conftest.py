@@ -35,8 +35,8 @@ import yaml
 REPO = Path(__file__).resolve().parents[2]
 BIN = Path(sys.executable).parent
 CONFIG = "config/test.yaml"
-# s, per snakemake call: a hang fails instead of blocking CI. The reference run takes ~4 min
-# alone on two cores; the other xdist worker and a shared machine can triple that.
+# s, per snakemake call: a hang fails instead of blocking CI; generous, as the runs share
+# the two cores with the other xdist worker (scripts/test.sh) and any other load.
 TIMEOUT = 1200
 
 
