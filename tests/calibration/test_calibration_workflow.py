@@ -16,6 +16,9 @@ import pytest
 pytestmark = pytest.mark.workflow
 
 BIN = Path(sys.executable).parent
+# s, per snakemake call, as in tests/workflow/conftest.py: the run shares the two cores with
+# the other xdist worker (scripts/test.sh)
+TIMEOUT = 1200
 PRODUCTS = ("tables/calibration.csv", "tables/calibration_vs_paper.csv",
             "tables/calibration_sensitivity.csv", "calibration/calibrated.yaml",
             "figures/calibration_landscape.png")
@@ -28,7 +31,7 @@ def _snakemake(repo: Path, workdir: Path) -> str:
     proc = subprocess.run(
         [str(BIN / "snakemake"), "calibration", "--cores", "2", "-s", str(repo / "Snakefile"),
          "--directory", str(workdir), "--configfile", str(repo / "config/test.yaml"),
-         "--config", "run=calwf"], capture_output=True, text=True, timeout=600, env=env)
+         "--config", "run=calwf"], capture_output=True, text=True, timeout=TIMEOUT, env=env)
     assert proc.returncode == 0, proc.stderr[-3000:]
     return proc.stdout + proc.stderr
 
