@@ -35,7 +35,9 @@ import yaml
 REPO = Path(__file__).resolve().parents[2]
 BIN = Path(sys.executable).parent
 CONFIG = "config/test.yaml"
-TIMEOUT = 600  # s, per snakemake call: a hang fails instead of blocking CI
+# s, per snakemake call: a hang fails instead of blocking CI; generous, as the runs share
+# the two cores with the other xdist worker (scripts/test.sh) and any other load.
+TIMEOUT = 1200
 
 
 def copy_env(repo: Path) -> dict[str, str]:
