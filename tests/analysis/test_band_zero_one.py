@@ -106,11 +106,26 @@ def test_exactly_periodic_residual_is_regular_and_iterate_method():
 
 @pytest.mark.parametrize("r", [3.2, 3.59, 3.7, 4.0])       # period 2, two-band, mixing chaos
 @pytest.mark.parametrize("lle", [-0.05, 0.0, 0.05, float("nan")])
-def test_the_agreement_decision_equals_the_full_indicators(r, lle):
-    # indicators_agree is what the record extension asks below its last length: it must
-    # decide exactly as analyse_poincare (same K where K counts), for every branch of the rule
-    from geardyn.analysis.indicators import indicators_agree
-
-    x = logistic_orbit(r, 0.3, 2000)
+@pytest.mark.parametrize("n", [20, 200, 2000])                 # no K (N < 30), short, long
+def test_the_agreement_decision_equals_the_full_indicators(r, lle, n):
+    # decide_only is what the record extension asks below its last length: it must decide
+    # exactly as the full analysis, on every branch of the rule (period with lambda1 above,
+    # within or below lle_tol, or none; two bands; chaos; no lambda1; no K)
+    x = logistic_orbit(r, 0.3, n)
     full = analyse_poincare(x, lle=lle)
-    assert indicators_agree(x, lle=lle) == full.agree
+    assert analyse_poincare(x, lle=lle, decide_only=True) is full.agree
+
+
+@pytest.mark.parametrize("low,high", [(0.5, 0.8), (0.3, 0.3), (0.0, 1.0)])
+def test_the_decision_with_k_between_or_at_the_thresholds(low, high):
+    # A period-7 skeleton at N = 200 reads K = 0.71 (test above): between the default
+    # thresholds, at them with equal thresholds, and a diverged record (always agrees)
+    from geardyn.analysis import AnalysisSettings
+
+    x = SKELETON[np.arange(N) % 7] + 0.05 * (logistic_orbit(4.0, 0.3, N) - 0.5)
+    settings = AnalysisSettings(k01_low=low, k01_high=high)
+    for lle in (-0.05, 0.0, 0.05, float("nan")):
+        full = analyse_poincare(x, lle=lle, settings=settings)
+        assert analyse_poincare(x, lle=lle, settings=settings, decide_only=True) is full.agree
+    bad = np.where(np.arange(N) == 5, np.nan, x)
+    assert analyse_poincare(bad, lle=0.05, decide_only=True) is True

@@ -52,3 +52,78 @@ def test_short_or_bad_series():
     with pytest.raises(ValueError, match="n_cut"):
         zero_one_test(np.arange(20.0))
     assert np.isnan(zero_one_test(np.array([1.0, np.nan] * 50)))
+
+
+def _direct_k(phi, c, n_cut):
+    """K_c by the definitions (GM09 (2.1)–(3.1)): M_c(n) as the direct average over j."""
+    j = np.arange(1, phi.size + 1)
+    z = np.cumsum(phi * np.exp(1j * j * c[:, None]), axis=1)
+    lags = np.arange(1, n_cut + 1)
+    msd = np.array([np.mean(np.abs(z[:, n:] - z[:, :-n]) ** 2, axis=1) for n in lags]).T
+    d = msd - phi.mean() ** 2 * (1 - np.cos(lags * c[:, None])) / (1 - np.cos(c[:, None]))
+    return np.array([np.corrcoef(lags, row)[0, 1] for row in d])
+
+
+def test_k_statistics_equal_the_direct_definition_and_do_not_depend_on_the_batch():
+    from geardyn.analysis.zero_one import k_statistics
+
+    rng = np.random.default_rng(3)
+    c = frequencies(20, 1)
+    for phi in (rng.standard_normal(500), np.sin(0.7 * np.arange(500)) + 0.3,
+                logistic_orbit(3.7, 0.3, 500)):
+        k = k_statistics(phi, c)
+        # FFT autocorrelation and cumulative sums against O(N n_cut) sums: round-off
+        np.testing.assert_allclose(k, _direct_k(phi, c, 50), rtol=0, atol=1e-10)
+        # each K_c to the bit whatever other rows share its transforms (the early exit
+        # and a later full test compute them in different batches)
+        rows = np.array([17, 2, 9])
+        assert np.array_equal(k_statistics(phi, c, rows=rows), k[rows])
+
+
+def test_median_bounds_hold_whatever_the_unknown_values():
+    from geardyn.analysis.zero_one import median_bounds
+
+    rng = np.random.default_rng(0)
+    for n in (10, 11, 100):
+        for _ in range(200):
+            vals = rng.choice([0.2, 0.5, 0.6, 0.8, 0.9], size=n)    # ties at 0.5, 0.8
+            s = rng.integers(0, n + 1)
+            lo, hi = median_bounds(vals[:s], n)
+            assert np.isfinite(lo) == np.isfinite(hi) == (s >= n // 2 + 1)
+            assert lo <= np.median(vals) <= hi
+            # attained: the unknowns all above (below) every known value
+            above = np.concatenate([vals[:s], np.full(n - s, 2.0)])
+            below = np.concatenate([vals[:s], np.full(n - s, -2.0)])
+            if s >= n // 2 + 1:
+                assert (np.median(below), np.median(above)) == (lo, hi)
+
+
+@pytest.mark.parametrize("below,above", [(0.5, None), (None, 0.8), (0.5, 0.8), (0.6, 0.6)])
+def test_the_early_exit_decides_as_the_full_median(monkeypatch, below, above):
+    # K_c sets drawn from a few values with ties exactly at the thresholds (classify's
+    # strict inequalities K < k01_low, K > k01_high), fed to zero_one_test in place of
+    # k_statistics: whenever it stops early, its answer lies on the full median's side
+    from geardyn.analysis import zero_one
+
+    rng = np.random.default_rng(1)
+    stopped = 0
+    for trial in range(300):
+        kc = rng.choice([0.1, 0.5, 0.55, 0.6, 0.8, 0.95], size=100,
+                        p=rng.dirichlet(np.ones(6)))
+        calls = []
+
+        def fake(phi, c, n_cut=None, rows=None):
+            calls.append(len(rows))
+            return kc[rows]
+        monkeypatch.setattr(zero_one, "k_statistics", fake)
+        zero_one._RECENT.clear()
+        series = np.sin(np.arange(200) + trial)         # distinct series: no cache hit
+        k = zero_one.zero_one_test(series, below=below, above=above)
+        full = float(np.median(kc))
+        side = (lambda v: (below is None or v < below, above is None or v > above))
+        assert side(k) == side(full)
+        stopped += sum(calls) < 100
+        # the full test then computes the remaining K_c only, and K is the median of all
+        assert zero_one.zero_one_test(series) == full
+        assert sum(calls) == 100
+    assert stopped > 100                              # the exit is taken, not only safe

@@ -103,16 +103,3 @@ def test_extension_is_independent_of_the_batch(monkeypatch):
         alone = _extend(config, models[b:b + 1], [a[b:b + 1] for a in stacked], lengths)
         for other in (alone, (one_lane[0][b:b + 1], one_lane[1][b:b + 1])):
             assert other[0][0] == together[0][b] and other[1][0] == together[1][b]
-
-
-def test_fft_mean_square_displacement_equals_the_direct_average():
-    from geardyn.analysis.zero_one import _mean_square_displacement, frequencies
-
-    rng = np.random.default_rng(3)
-    for phi in (rng.standard_normal(500), np.sin(0.7 * np.arange(500)) + 0.3):
-        c = frequencies(20, 1)[:, None]
-        z = np.cumsum(phi * np.exp(1j * np.arange(1, 501) * c), axis=1)
-        direct = np.array([np.mean(np.abs(z[:, n:] - z[:, :-n]) ** 2, axis=1)
-                           for n in range(1, 51)]).T
-        np.testing.assert_allclose(_mean_square_displacement(z, 50), direct,
-                                   rtol=1e-10, atol=1e-10 * direct.max())

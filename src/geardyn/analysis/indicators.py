@@ -106,7 +106,7 @@ class Indicators:
 
 def analyse_poincare(points, *, lle: float = float("nan"), observable: int = 0,
                      diverged: bool = False, settings: AnalysisSettings = AnalysisSettings(),
-                     n_distinct: int | None = None) -> Indicators:
+                     n_distinct: int | None = None, decide_only: bool = False):
     """Indicators of one value from its Poincaré points.
 
     Parameters
@@ -117,6 +117,12 @@ def analyse_poincare(points, *, lle: float = float("nan"), observable: int = 0,
     diverged : the integration diverged (or the points are non-finite).
     n_distinct : the distinct-point count to report instead of counting (the count is
         O(N²) on a chaotic record; an extended record reports the stored record's count).
+    decide_only : return only ``agree`` (bool), computing only what decides it: no
+        distinct-point count, no plain K beside the band-aware one, no 0–1 test where the
+        rule ignores K (a period with λ1 > lle_tol, or no period with λ1 < −lle_tol), and
+        the 0–1 test only until K's side of the thresholds that count is certain
+        (:func:`zero_one_test`'s early exit).  The record extension asks this at every
+        length before the last.
 
     The 0–1 test is band-aware (docs/analysis.md, "The 0–1 test"): when the strict period test fails
     but the points visit p ≥ 2 disjoint bands cyclically (:func:`band_period`) and there
@@ -128,50 +134,43 @@ def analyse_poincare(points, *, lle: float = float("nan"), observable: int = 0,
         x = x[:, None]
     diverged = bool(diverged or not np.all(np.isfinite(x)))
     bands, k, k_plain = 0, float("nan"), float("nan")
+    rule = dict(lle_tol=settings.lle_tol, k01_low=settings.k01_low, k01_high=settings.k01_high)
     if diverged:
         period, n_distinct = 0, 0
     else:
         period = detect_period(x, settings.period_rel_tol, settings.max_period)
-        if n_distinct is None:
+        if n_distinct is None and not decide_only:
             n_distinct = count_distinct(x, settings.period_rel_tol)
-        if x.shape[0] >= 30:
+        # which of K < k01_low, K > k01_high the label depends on (None: K ignored)
+        sides = _sides_that_count(period, lle, settings) if decide_only else {}
+        if x.shape[0] >= 30 and sides is not None:
             phi = x[:, observable]
-            k_plain = zero_one_test(phi, n_c=settings.k01_n_c, seed=settings.k01_seed)
+            test = dict(n_c=settings.k01_n_c, seed=settings.k01_seed)
             bands = (band_period(x, settings.max_period,
                                  rel_tol=settings.period_rel_tol) if period == 0 else 0)
-            k = (band_zero_one_test(phi, bands, n_c=settings.k01_n_c, seed=settings.k01_seed)
-                 if bands and x.shape[0] // bands >= MIN_RETURN_ITERATES else k_plain)
-    reg = classify(period, lle, k, diverged, lle_tol=settings.lle_tol,
-                   k01_low=settings.k01_low, k01_high=settings.k01_high)
+            banded = bool(bands) and x.shape[0] // bands >= MIN_RETURN_ITERATES
+            if not decide_only or not banded:
+                k_plain = zero_one_test(phi, **test, **sides)
+            k = band_zero_one_test(phi, bands, **test, **sides) if banded else k_plain
+    reg = classify(period, lle, k, diverged, **rule)
+    if decide_only:
+        return reg.agree
     return Indicators(period, n_distinct, float(lle), float(k), float(k_plain), int(bands),
                       reg.code, reg.label, reg.agree, diverged)
 
 
+def _sides_that_count(period: int, lle: float, settings: AnalysisSettings) -> dict | None:
+    """The thresholds whose side of K decides ``agree`` under :func:`classify` (as
+    :func:`zero_one_test`'s ``below``/``above``), or None where the rule ignores K."""
+    if not np.isfinite(lle):
+        return dict(below=settings.k01_low) if period else \
+            dict(below=settings.k01_low, above=settings.k01_high)
+    if period:
+        return None if lle > settings.lle_tol else dict(below=settings.k01_low)
+    if lle > settings.lle_tol:
+        return dict(above=settings.k01_high)
+    return dict(below=settings.k01_low) if lle >= -settings.lle_tol else None
 
-def indicators_agree(points, *, lle: float = float("nan"), observable: int = 0,
-                     settings: AnalysisSettings = AnalysisSettings()) -> bool:
-    """``analyse_poincare(points, lle=lle, ...).agree``, computing only what decides it:
-    no distinct-point count, no plain K beside the band-aware one, and no 0–1 test at all
-    where the rule ignores K (a period with λ1 > lle_tol, or no period with λ1 < −lle_tol).
-    The record extension asks this at every length before the last."""
-    x = np.asarray(points, dtype=float)
-    if x.ndim == 1:
-        x = x[:, None]
-    if not np.all(np.isfinite(x)):
-        return True                    # diverged: excluded, as analyse_poincare labels it
-    period = detect_period(x, settings.period_rel_tol, settings.max_period)
-    if np.isfinite(lle) and (lle > settings.lle_tol if period else lle < -settings.lle_tol):
-        return False
-    k = float("nan")
-    if x.shape[0] >= 30:
-        phi = x[:, observable]
-        bands = band_period(x, settings.max_period, rel_tol=settings.period_rel_tol) \
-            if period == 0 else 0
-        k = (band_zero_one_test(phi, bands, n_c=settings.k01_n_c, seed=settings.k01_seed)
-             if bands and x.shape[0] // bands >= MIN_RETURN_ITERATES else
-             zero_one_test(phi, n_c=settings.k01_n_c, seed=settings.k01_seed))
-    return classify(period, lle, k, False, lle_tol=settings.lle_tol, k01_low=settings.k01_low,
-                    k01_high=settings.k01_high).agree
 
 COUPLED_STATES = ("x_sp", "x_sp_velocity", "y_s", "y_s_velocity", "y_p", "y_p_velocity")
 """The states that feed the mesh deflection δ (docs/model.md#dynamics): X_s, X_p are driven by friction

@@ -28,8 +28,7 @@ import xarray as xr
 
 from ..dynamics.parameters import STATE_NAMES, GearModel
 from ..dynamics.simulate import Integrator
-from .indicators import (COUPLED_STATES, AnalysisSettings, analyse_poincare, indicator_dataset,
-                         indicators_agree)
+from .indicators import COUPLED_STATES, AnalysisSettings, analyse_poincare, indicator_dataset
 
 COUPLED = [STATE_NAMES.index(s) for s in COUPLED_STATES]
 EXTENSION_LANES = 64
@@ -50,7 +49,6 @@ class _Extension:
                  tables, align: int):
         self.index, self.n_distinct, self.final_state = index, n_distinct, final_state
         self.tables = tables           # the kernel's (tab, h, par) of this value
-        self.align = align
         self.transient = min(align, len(points))
         self.start = np.array(points[len(points) - self.transient], dtype=float)
         self.record = np.empty((longest, len(COUPLED)))
@@ -110,10 +108,11 @@ def analyse_values(models: Sequence[GearModel], final_states, poincare, lle, sta
         res = integ.run([models[e.index] for e in part], np.stack([e.start for e in part]),
                         n_align, piece, prepared=prepared, lyapunov=lyapunov)
         for j, e in enumerate(part):
-            _advance(e, res, j, piece)
+            _advance(e, res, j, piece, integ.alignment)
             record = e.record[:e.periods]
             if (e.step < len(lengths) and not e.diverged
-                    and not indicators_agree(record, lle=e.lle, settings=settings)):
+                    and not analyse_poincare(record, lle=e.lle, settings=settings,
+                                             decide_only=True)):
                 continue               # on to the next length
             inds[e.index] = analyse_poincare(record, lle=e.lle, diverged=e.diverged,
                                              settings=settings, n_distinct=e.n_distinct)
@@ -122,8 +121,9 @@ def analyse_values(models: Sequence[GearModel], final_states, poincare, lle, sta
     return inds, used
 
 
-def _advance(e: _Extension, res, j: int, piece: int) -> None:
-    """Append kernel result ``j`` (a piece of ``piece`` periods) to extension ``e``."""
+def _advance(e: _Extension, res, j: int, piece: int, align: int) -> None:
+    """Append kernel result ``j`` (a piece of ``piece`` periods) to extension ``e``; the
+    next piece starts ``align`` periods before its end."""
     if e.periods == 0 and not np.array_equal(res.poincare[j][0], e.final_state):
         # the re-integrated end of the stored record must reach its final state exactly
         raise ValueError(f"value {e.index}: the stored Poincaré record does not continue to "
@@ -135,7 +135,7 @@ def _advance(e: _Extension, res, j: int, piece: int) -> None:
     e.periods += piece
     e.step += 1
     e.diverged = bool(res.status[j] != 0)
-    e.transient = min(e.align, piece)
+    e.transient = min(align, piece)
     e.start = np.array(res.poincare[j][piece - e.transient], dtype=float)
 
 

@@ -27,6 +27,7 @@ standard deviation is below ``constant_tol`` times its scale is declared regular
 
 from __future__ import annotations
 
+import numba
 import numpy as np
 
 C_RANGE = (np.pi / 5.0, 4.0 * np.pi / 5.0)
@@ -79,37 +80,81 @@ def _fft_size(m: int) -> int:
     return min(two, three)
 
 
-def _mean_square_displacement(z: np.ndarray, n_cut: int) -> np.ndarray:
-    """M_c(n) = ⟨|z(j + n) − z(j)|²⟩_j, n = 1 … n_cut, for each row of z = p_c + i q_c.
+@numba.njit(cache=True)
+def _translation(phi, phase, rows, z):
+    """z[r] = p_c + i q_c = Σ_{j' ≤ j} φ(j') e^{i j' c}, c of table row ``rows[r]``
+    (GM09 eq. (2.1)): the same sequential sums, to the bit, as np.cumsum."""
+    n = phi.size
+    for r in range(rows.size):
+        re, im = 0.0, 0.0
+        for j in range(n):
+            w = phase[rows[r], j]
+            re += phi[j] * w.real
+            im += phi[j] * w.imag
+            z[r, j] = complex(re, im)
 
-    |z_{j+n} − z_j|² = |z_{j+n}|² + |z_j|² − 2 Re(z_{j+n} z̄_j): the two norm sums are
-    cumulative sums and the cross term is the autocorrelation of z, computed by FFT (zero
-    padded to ≥ N + n_cut, so lags ≤ n_cut do not wrap), O(N log N) per frequency instead
-    of O(N n_cut).  Equal to the direct average to round-off
-    (tests/analysis/test_zero_one.py).
-    """
+
+@numba.njit(cache=True)
+def _even_power(f, even):
+    """Even part of the power |f|² (rows of the FFT of z): Re ifft(|f|²) = irfft(even)."""
+    m = f.shape[1]
+    for r in range(f.shape[0]):
+        even[r, 0] = f[r, 0].real * f[r, 0].real + f[r, 0].imag * f[r, 0].imag
+        for i in range(1, even.shape[1]):
+            a, b = f[r, i], f[r, m - i]
+            even[r, i] = (a.real * a.real + a.imag * a.imag
+                          + (b.real * b.real + b.imag * b.imag)) * 0.5
+
+
+@numba.njit(cache=True)
+def _correlations(z, acf, mean_sq, osc, rows, k):
+    """K_c of each row from z and its autocorrelation (``acf[:, n]`` = Σ_j Re z_{j+n} z̄_j):
+    M_c(n) by the cumulative sums of |z|², D_c(n), and corr(ξ, D_c) (GM09 (2.2)–(3.1))."""
+    n, n_cut = z.shape[1], acf.shape[1] - 1
+    c2 = np.empty(n + 1)
+    d = np.empty(n_cut)
+    xi_mean = 0.5 * (n_cut + 1)
+    xi2 = 0.0
+    for lag in range(1, n_cut + 1):
+        xi2 += (lag - xi_mean) ** 2
+    for r in range(z.shape[0]):
+        c2[0] = 0.0
+        for j in range(n):
+            c2[j + 1] = c2[j] + (z[r, j].real * z[r, j].real + z[r, j].imag * z[r, j].imag)
+        d_sum = 0.0
+        for lag in range(1, n_cut + 1):
+            # Σ_{j<N−n}|z_j|² + Σ_{j≥n}|z_j|² − 2 Σ_j Re z_{j+n} z̄_j, over the N − n pairs
+            msd = (c2[n - lag] + (c2[n] - c2[lag]) - 2.0 * acf[r, lag]) / (n - lag)
+            d[lag - 1] = msd - mean_sq * osc[rows[r], lag - 1]
+            d_sum += d[lag - 1]
+        d_mean = d_sum / n_cut
+        num, dd2 = 0.0, 0.0
+        for lag in range(1, n_cut + 1):
+            dd = d[lag - 1] - d_mean
+            num += dd * (lag - xi_mean)
+            dd2 += dd * dd
+        denom = np.sqrt(xi2 * dd2)
+        k[r] = num / denom if denom > 0 else 0.0
+
+
+def _autocorrelation(z: np.ndarray, n_cut: int) -> np.ndarray:
+    """Σ_j Re z_{j+n} z̄_j, n = 0 … n_cut, per row, by FFT: zero padded to ≥ N + n_cut so
+    lags ≤ n_cut do not wrap, O(N log N) per frequency instead of O(N n_cut); the inverse
+    is the half-length real transform of the power's even part (the power is real)."""
     import scipy.fft
 
-    n = z.shape[1]
-    m = _fft_size(n + n_cut + 1)
+    m = _fft_size(z.shape[1] + n_cut + 1)
     f = scipy.fft.fft(z, m, axis=1)
-    power = f.real * f.real + f.imag * f.imag
-    # Re ifft(P) = irfft of P's even part (P real): half the inverse transform
-    half = m // 2 + 1
-    even = power[:, :half].copy()
-    even[:, 1:] += power[:, m - 1:m - half:-1]
-    even[:, 1:] *= 0.5
-    acf = scipy.fft.irfft(even, m, axis=1)[:, 1:n_cut + 1]     # Σ_j Re z_{j+n} z̄_j
-    a2 = z.real * z.real + z.imag * z.imag
-    c2 = np.concatenate([np.zeros((z.shape[0], 1)), np.cumsum(a2, axis=1)], axis=1)
-    lags = np.arange(1, n_cut + 1)
-    head = c2[:, n - lags]                     # Σ_{j < N−n} |z_j|²
-    tail = c2[:, n:n + 1] - c2[:, lags]        # Σ_{j ≥ n} |z_j|²
-    return (head + tail - 2.0 * acf) / (n - lags)
+    even = np.empty((z.shape[0], m // 2 + 1))
+    _even_power(f, even)
+    return scipy.fft.irfft(even, m, axis=1)[:, :n_cut + 1]
 
 
-def k_statistics(series, c: np.ndarray, n_cut: int | None = None) -> np.ndarray:
-    """K_c for each frequency in ``c`` (GM09 eq. (3.1)); ``n_cut`` defaults to N // 10."""
+def k_statistics(series, c: np.ndarray, n_cut: int | None = None,
+                 rows: np.ndarray | None = None) -> np.ndarray:
+    """K_c for each frequency in ``c`` (GM09 eq. (3.1)), or for ``c[rows]`` only; ``n_cut``
+    defaults to N // 10.  Each K_c depends on its own c only, to the bit (not on the
+    other rows computed with it: tests/analysis/test_zero_one.py)."""
     phi = np.asarray(series, dtype=float)
     n = phi.size
     if n_cut is None:
@@ -118,20 +163,57 @@ def k_statistics(series, c: np.ndarray, n_cut: int | None = None) -> np.ndarray:
         raise ValueError(f"n_cut must be in [3, N); got n_cut={n_cut} for N={n} points "
                          "(the 0-1 test needs N >= 30)")
     key = np.ascontiguousarray(c, dtype=float).tobytes()
-    z = np.cumsum(phi * _phase_factors(n, key), axis=1)     # p_c + i q_c, (n_c, N)
-    msd = _mean_square_displacement(z, n_cut)
-    lags = np.arange(1, n_cut + 1)
-    d = msd - phi.mean() ** 2 * _oscillation(n_cut, key)
-    xi = lags - lags.mean()
-    dd = d - d.mean(axis=1, keepdims=True)
-    denom = np.sqrt(np.sum(xi * xi) * np.sum(dd * dd, axis=1))
-    with np.errstate(invalid="ignore", divide="ignore"):
-        k = np.where(denom > 0, (dd @ xi) / denom, 0.0)
+    rows = np.arange(len(c)) if rows is None else np.asarray(rows, dtype=np.int64)
+    z = np.empty((rows.size, n), dtype=complex)
+    _translation(phi, _phase_factors(n, key), rows, z)
+    acf = _autocorrelation(z, n_cut)
+    k = np.empty(rows.size)
+    _correlations(z, acf, phi.mean() ** 2, _oscillation(n_cut, key), rows, k)
     return k
 
 
+def _batches(n_c: int) -> list[np.ndarray]:
+    """Row batches of the early exit: first n_c // 2 + 1 rows (the fewest that can fix the
+    median's side), then four more; rows interleaved so that each batch spans (π/5, 4π/5)."""
+    order = np.argsort(np.arange(n_c) % 8, kind="stable")
+    first = n_c // 2 + 1
+    cuts = [0, first] + [first + (n_c - first) * i // 4 for i in range(1, 5)]
+    return [order[a:b] for a, b in zip(cuts, cuts[1:]) if b > a]
+
+
+def median_bounds(known: np.ndarray, n: int) -> tuple[float, float]:
+    """Bounds of the median of n values of which ``known`` are known, whatever the others.
+
+    Order statistics: with s known values b_(1) ≤ … ≤ b_(s) and u = n − s unknown ones,
+    the i-th smallest of all n lies in [b_(i−u), b_(i)] (b_(k) = −∞ for k < 1, +∞ for
+    k > s): raising an unknown value never lowers any order statistic, so the largest
+    K_(i) is reached with every unknown above all known ones (K_(i) = b_(i)), the smallest
+    with every unknown below them (K_(i) = b_(i−u)).  The median of an even count n = 2h is
+    (K_(h) + K_(h+1))/2 (odd n = 2h + 1: K_(h+1)), monotone in each, and so lies between
+    the same expression at the lower and at the upper bounds, computed as np.median does
+    (rounding is monotone, so the bounds hold in floating point too).  Both bounds are
+    finite once s ≥ ⌊n/2⌋ + 1.
+    """
+    b = np.sort(np.asarray(known, dtype=float))
+    s, u = b.size, n - b.size
+    mid = (n // 2 - 1, n // 2) if n % 2 == 0 else (n // 2,)     # 0-based order statistics
+
+    def stat(i, shift):
+        j = i - shift
+        return -np.inf if j < 0 else (np.inf if j >= s else float(b[j]))
+    lo = [stat(i, u) for i in mid]
+    hi = [stat(i, 0) for i in mid]
+    return (sum(lo) / len(lo), sum(hi) / len(hi))
+
+
+def _sides(k: float, below, above) -> tuple:
+    """The two predicates of :func:`classify` on K that the caller asks about."""
+    return (below is None or k < below, above is None or k > above)
+
+
 def zero_one_test(series, *, n_c: int = 100, seed: int = 0, n_cut: int | None = None,
-                  constant_tol: float = 1.0e-9) -> float:
+                  constant_tol: float = 1.0e-9, below: float | None = None,
+                  above: float | None = None) -> float:
     """Gottwald–Melbourne K ∈ [−1, 1] of a scalar series (≈ 0 regular, ≈ 1 chaotic).
 
     Parameters
@@ -144,6 +226,12 @@ def zero_one_test(series, *, n_c: int = 100, seed: int = 0, n_cut: int | None = 
     seed : seed of the c draw (1): the same seed gives the same K.
     n_cut : largest lag (1), default N // 10 (GM09 §3).
     constant_tol : a series with std ≤ constant_tol × max|φ| is regular, K = 0.
+    below, above : early exit (exact): when given, the K_c are computed in batches
+        (:func:`_batches`) and the test stops as soon as whether K < ``below`` and whether
+        K > ``above`` are certain whatever the remaining K_c (:func:`median_bounds`: both
+        predicates are monotone in K, so equal at the two bounds means fixed between them).
+        The value returned is then the upper bound of K, which answers both as K does;
+        otherwise K itself.
 
     Returns NaN if the series holds non-finite values.
     """
@@ -155,16 +243,30 @@ def zero_one_test(series, *, n_c: int = 100, seed: int = 0, n_cut: int | None = 
     if phi.size and float(np.std(phi)) <= constant_tol * scale:
         return 0.0
     key = (phi.tobytes(), n_c, seed, n_cut)
-    if key not in _RECENT:
+    kc = _RECENT.pop(key, None)
+    if kc is None:
         if len(_RECENT) >= 4:
             _RECENT.pop(next(iter(_RECENT)))
-        _RECENT[key] = float(np.median(k_statistics(phi, frequencies(n_c, seed), n_cut)))
-    return _RECENT[key]
+        kc = np.full(n_c, np.nan)
+    _RECENT[key] = kc                       # the newest last
+    c = frequencies(n_c, seed)
+    early = below is not None or above is not None
+    for rows in _batches(n_c) if early else [np.arange(n_c)]:
+        rows = rows[np.isnan(kc[rows])]
+        if rows.size:
+            kc[rows] = k_statistics(phi, c, n_cut, rows)
+        if early:
+            lo, hi = median_bounds(kc[~np.isnan(kc)], n_c)
+            if np.isfinite(lo) and np.isfinite(hi) and \
+                    _sides(lo, below, above) == _sides(hi, below, above):
+                return hi
+    return float(np.median(kc))
 
 
 _RECENT: dict = {}
-"""The last few K by series: the record extension asks for the K that decides agreement and
-then, on the record it stops at, for all indicators (the same series twice)."""
+"""The K_c of the last few series (NaN: not computed yet): the record extension asks at a
+length whether K is on the side that decides agreement, and then, on the record it stops
+at, for K itself (the same series twice; the second call computes only the missing K_c)."""
 
 
 BAND_METHODS = ("residual", "iterate")
@@ -188,7 +290,8 @@ def band_residual(series, bands: int) -> np.ndarray:
 
 
 def band_zero_one_test(series, bands: int, *, method: str = "residual", n_c: int = 100,
-                       seed: int = 0, constant_tol: float = 1.0e-9) -> float:
+                       seed: int = 0, constant_tol: float = 1.0e-9,
+                       below: float | None = None, above: float | None = None) -> float:
     """0–1 test of the within-band motion of p-band chaos (p = ``bands``; docs/analysis.md, "The 0–1 test").
 
     For a sequence that visits p bands cyclically, φ(k) = s(k mod p) + ψ(k): a p-periodic
@@ -212,14 +315,16 @@ def band_zero_one_test(series, bands: int, *, method: str = "residual", n_c: int
     chaos (standard map K = 0.5 next to its period-8 island chain: K = 0.97 at N = 200,
     0.05 at N = 2000; docs/analysis.md, "The 0–1 test").  At N = 200 that is p ≤ 6.
 
-    ``bands`` ≤ 1 gives the plain :func:`zero_one_test`.  Other parameters as there.
+    ``bands`` ≤ 1 gives the plain :func:`zero_one_test`.  Other parameters as there
+    (``below``, ``above``: the early exit, residual method only).
     """
     if method not in BAND_METHODS:
         raise ValueError(f"method must be one of {BAND_METHODS}; got {method!r}")
     phi = np.asarray(series, dtype=float).ravel()
     kwargs = dict(n_c=n_c, seed=seed, constant_tol=constant_tol)
+    early = dict(below=below, above=above)
     if bands <= 1 or not np.all(np.isfinite(phi)):
-        return zero_one_test(phi, **kwargs)
+        return zero_one_test(phi, **kwargs, **early)
     if phi.size // bands < MIN_RETURN_ITERATES:
         raise ValueError(f"the band-aware 0-1 test needs N // bands >= {MIN_RETURN_ITERATES} "
                          f"iterates of the return map; got N={phi.size}, bands={bands}")
@@ -230,4 +335,4 @@ def band_zero_one_test(series, bands: int, *, method: str = "residual", n_c: int
     scale = float(np.max(np.abs(phi))) or 1.0
     if float(np.std(resid)) <= constant_tol * scale:     # exactly periodic: regular
         return 0.0
-    return zero_one_test(resid, **kwargs)
+    return zero_one_test(resid, **kwargs, **early)
