@@ -27,6 +27,8 @@ standard deviation is below ``constant_tol`` times its scale is declared regular
 
 from __future__ import annotations
 
+import functools
+
 import numba
 import numpy as np
 
@@ -34,12 +36,16 @@ C_RANGE = (np.pi / 5.0, 4.0 * np.pi / 5.0)
 """Interval of c (rad) recommended by GM09 §3 (avoids resonances at c = 0, π)."""
 
 
+@functools.lru_cache(maxsize=8)
 def frequencies(n_c: int = 100, seed: int = 0) -> np.ndarray:
-    """The ``n_c`` test frequencies c (rad), uniform in (π/5, 4π/5), seeded (sorted)."""
+    """The ``n_c`` test frequencies c (rad), uniform in (π/5, 4π/5), seeded (sorted;
+    read-only, as it is shared: a generator per call is 27 µs, 5 % of a 200-point test)."""
     if n_c < 1:
         raise ValueError(f"n_c must be >= 1; got {n_c!r}")
     rng = np.random.default_rng(seed)
-    return np.sort(rng.uniform(C_RANGE[0], C_RANGE[1], size=n_c))
+    c = np.sort(rng.uniform(C_RANGE[0], C_RANGE[1], size=n_c))
+    c.setflags(write=False)
+    return c
 
 
 _PREFIX_TABLES: dict = {}
@@ -81,17 +87,22 @@ def _fft_size(m: int) -> int:
 
 
 @numba.njit(cache=True)
-def _translation(phi, phase, rows, z):
-    """z[r] = p_c + i q_c = Σ_{j' ≤ j} φ(j') e^{i j' c}, c of table row ``rows[r]``
-    (GM09 eq. (2.1)): the same sequential sums, to the bit, as np.cumsum."""
+def _translation(phi, phase, rows, z, c2):
+    """z[r, :N] = p_c + i q_c = Σ_{j' ≤ j} φ(j') e^{i j' c}, c of table row ``rows[r]``
+    (GM09 eq. (2.1)), the same sequential sums, to the bit, as np.cumsum; zeros after N
+    (the FFT's padding); c2[r, j] = Σ_{j' < j} |z_j'|²."""
     n = phi.size
     for r in range(rows.size):
-        re, im = 0.0, 0.0
+        re, im, s = 0.0, 0.0, 0.0
+        c2[r, 0] = 0.0
         for j in range(n):
             w = phase[rows[r], j]
             re += phi[j] * w.real
             im += phi[j] * w.imag
             z[r, j] = complex(re, im)
+            s += re * re + im * im
+            c2[r, j + 1] = s
+        z[r, n:] = 0.0
 
 
 @numba.njit(cache=True)
@@ -107,24 +118,20 @@ def _even_power(f, even):
 
 
 @numba.njit(cache=True)
-def _correlations(z, acf, mean_sq, osc, rows, k):
-    """K_c of each row from z and its autocorrelation (``acf[:, n]`` = Σ_j Re z_{j+n} z̄_j):
-    M_c(n) by the cumulative sums of |z|², D_c(n), and corr(ξ, D_c) (GM09 (2.2)–(3.1))."""
-    n, n_cut = z.shape[1], acf.shape[1] - 1
-    c2 = np.empty(n + 1)
+def _correlations(c2, acf, mean_sq, osc, rows, k):
+    """K_c of each row from the cumulative sums c2 of |z|² and the autocorrelation of z
+    (``acf[:, n]`` = Σ_j Re z_{j+n} z̄_j): M_c(n), D_c(n), corr(ξ, D_c) (GM09 (2.2)–(3.1))."""
+    n, n_cut = c2.shape[1] - 1, acf.shape[1] - 1
     d = np.empty(n_cut)
     xi_mean = 0.5 * (n_cut + 1)
     xi2 = 0.0
     for lag in range(1, n_cut + 1):
         xi2 += (lag - xi_mean) ** 2
-    for r in range(z.shape[0]):
-        c2[0] = 0.0
-        for j in range(n):
-            c2[j + 1] = c2[j] + (z[r, j].real * z[r, j].real + z[r, j].imag * z[r, j].imag)
+    for r in range(c2.shape[0]):
         d_sum = 0.0
         for lag in range(1, n_cut + 1):
             # Σ_{j<N−n}|z_j|² + Σ_{j≥n}|z_j|² − 2 Σ_j Re z_{j+n} z̄_j, over the N − n pairs
-            msd = (c2[n - lag] + (c2[n] - c2[lag]) - 2.0 * acf[r, lag]) / (n - lag)
+            msd = (c2[r, n - lag] + (c2[r, n] - c2[r, lag]) - 2.0 * acf[r, lag]) / (n - lag)
             d[lag - 1] = msd - mean_sq * osc[rows[r], lag - 1]
             d_sum += d[lag - 1]
         d_mean = d_sum / n_cut
@@ -137,24 +144,19 @@ def _correlations(z, acf, mean_sq, osc, rows, k):
         k[r] = num / denom if denom > 0 else 0.0
 
 
-def _autocorrelation(z: np.ndarray, n_cut: int) -> np.ndarray:
-    """Σ_j Re z_{j+n} z̄_j, n = 0 … n_cut, per row, by FFT: zero padded to ≥ N + n_cut so
-    lags ≤ n_cut do not wrap, O(N log N) per frequency instead of O(N n_cut); the inverse
-    is the half-length real transform of the power's even part (the power is real)."""
-    import scipy.fft
-
-    m = _fft_size(z.shape[1] + n_cut + 1)
-    f = scipy.fft.fft(z, m, axis=1)
-    even = np.empty((z.shape[0], m // 2 + 1))
-    _even_power(f, even)
-    return scipy.fft.irfft(even, m, axis=1)[:, :n_cut + 1]
-
-
 def k_statistics(series, c: np.ndarray, n_cut: int | None = None,
                  rows: np.ndarray | None = None) -> np.ndarray:
     """K_c for each frequency in ``c`` (GM09 eq. (3.1)), or for ``c[rows]`` only; ``n_cut``
     defaults to N // 10.  Each K_c depends on its own c only, to the bit (not on the
-    other rows computed with it: tests/analysis/test_zero_one.py)."""
+    other rows computed with it: tests/analysis/test_zero_one.py).
+
+    The cross term of M_c(n) is the autocorrelation of z, by FFT: zero padded to
+    m ≥ N + n_cut so lags ≤ n_cut do not wrap, O(N log N) per frequency instead of
+    O(N n_cut); the inverse is the half-length real transform of the power's even part
+    (the power is real).
+    """
+    import scipy.fft
+
     phi = np.asarray(series, dtype=float)
     n = phi.size
     if n_cut is None:
@@ -164,11 +166,16 @@ def k_statistics(series, c: np.ndarray, n_cut: int | None = None,
                          "(the 0-1 test needs N >= 30)")
     key = np.ascontiguousarray(c, dtype=float).tobytes()
     rows = np.arange(len(c)) if rows is None else np.asarray(rows, dtype=np.int64)
-    z = np.empty((rows.size, n), dtype=complex)
-    _translation(phi, _phase_factors(n, key), rows, z)
-    acf = _autocorrelation(z, n_cut)
+    m = _fft_size(n + n_cut + 1)
+    z = np.empty((rows.size, m), dtype=complex)       # padded here: no copy in the FFT
+    c2 = np.empty((rows.size, n + 1))
+    _translation(phi, _phase_factors(n, key), rows, z, c2)
+    f = scipy.fft.fft(z, axis=1, overwrite_x=True)
+    even = np.empty((rows.size, m // 2 + 1))
+    _even_power(f, even)
+    acf = scipy.fft.irfft(even, m, axis=1, overwrite_x=True)
     k = np.empty(rows.size)
-    _correlations(z, acf, phi.mean() ** 2, _oscillation(n_cut, key), rows, k)
+    _correlations(c2, acf[:, :n_cut + 1], phi.mean() ** 2, _oscillation(n_cut, key), rows, k)
     return k
 
 
