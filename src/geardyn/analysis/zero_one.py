@@ -80,10 +80,13 @@ def _oscillation(n_cut: int, c_bytes: bytes) -> np.ndarray:
 
 
 def _fft_size(m: int) -> int:
-    """Smallest 2^k or 3·2^k ≥ m (measured faster than other 5-smooth lengths here)."""
-    two = 1 << max(0, (m - 1).bit_length())
-    three = 3 << max(0, (-(-m // 3) - 1).bit_length())
-    return min(two, three)
+    """Smallest 2^a·3^b ≥ m: the fastest forward and inverse pair of the 5- and 7-smooth
+    lengths tried for N = 2000 … 10 000 (benchmarks/RESULTS.md, "0–1 test")."""
+    best, p3 = 1 << max(0, (m - 1).bit_length()), 3
+    while p3 < 2 * m:
+        best = min(best, p3 << max(0, (-(-m // p3) - 1).bit_length()))
+        p3 *= 3
+    return best
 
 
 @numba.njit(cache=True)
@@ -107,14 +110,15 @@ def _translation(phi, phase, rows, z, c2):
 
 @numba.njit(cache=True)
 def _even_power(f, even):
-    """Even part of the power |f|² (rows of the FFT of z): Re ifft(|f|²) = irfft(even)."""
+    """Even part of the power |f|² (rows of the FFT of z): Re ifft(|f|²) = irfft(even),
+    stored complex (imaginary part 0) because scipy's irfft copies a real input to complex."""
     m = f.shape[1]
     for r in range(f.shape[0]):
-        even[r, 0] = f[r, 0].real * f[r, 0].real + f[r, 0].imag * f[r, 0].imag
+        even[r, 0] = complex(f[r, 0].real * f[r, 0].real + f[r, 0].imag * f[r, 0].imag, 0.0)
         for i in range(1, even.shape[1]):
             a, b = f[r, i], f[r, m - i]
-            even[r, i] = (a.real * a.real + a.imag * a.imag
-                          + (b.real * b.real + b.imag * b.imag)) * 0.5
+            even[r, i] = complex((a.real * a.real + a.imag * a.imag
+                                  + (b.real * b.real + b.imag * b.imag)) * 0.5, 0.0)
 
 
 @numba.njit(cache=True)
@@ -171,7 +175,7 @@ def k_statistics(series, c: np.ndarray, n_cut: int | None = None,
     c2 = np.empty((rows.size, n + 1))
     _translation(phi, _phase_factors(n, key), rows, z, c2)
     f = scipy.fft.fft(z, axis=1, overwrite_x=True)
-    even = np.empty((rows.size, m // 2 + 1))
+    even = np.empty((rows.size, m // 2 + 1), dtype=complex)
     _even_power(f, even)
     acf = scipy.fft.irfft(even, m, axis=1, overwrite_x=True)
     k = np.empty(rows.size)
