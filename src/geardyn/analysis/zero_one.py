@@ -80,13 +80,12 @@ def _oscillation(n_cut: int, c_bytes: bytes) -> np.ndarray:
 
 
 def _fft_size(m: int) -> int:
-    """Smallest 2^a·3^b ≥ m: the fastest forward and inverse pair of the 5- and 7-smooth
-    lengths tried for N = 2000 … 10 000 (benchmarks/RESULTS.md, "0–1 test")."""
-    best, p3 = 1 << max(0, (m - 1).bit_length()), 3
-    while p3 < 2 * m:
-        best = min(best, p3 << max(0, (-(-m // p3) - 1).bit_length()))
-        p3 *= 3
-    return best
+    """Smallest 2^k or 3·2^k ≥ m.  (2^a·3^b lengths are up to 1.4× faster at N = 2000 …
+    8000 but move K by up to 4·10⁻¹¹ on quasi-periodic records: benchmarks/RESULTS.md,
+    "0–1 test".)"""
+    two = 1 << max(0, (m - 1).bit_length())
+    three = 3 << max(0, (-(-m // 3) - 1).bit_length())
+    return min(two, three)
 
 
 @numba.njit(cache=True)
