@@ -10,6 +10,10 @@ does (``ANALYSE_CHUNK.run``, no output written); CPU is ``time.process_time`` of
 
     .venv/bin/python benchmarks/bench_analysis.py --run results/paper [--chunks fig13b_000 ...]
 
+``--save DIR`` writes each chunk's new indicator dataset to ``DIR/<chunk>.nc``, so two
+trees (``PYTHONPATH=OTHER/src``) on the same chunk files compare value by value with
+``scripts/compare_datasets.py DIR_A DIR_B``.
+
 Prints a table and appends it to benchmarks/results/analysis.{json,md}.
 """
 
@@ -50,6 +54,7 @@ def main() -> None:
     ap.add_argument("--config", default="config/config.yaml")
     ap.add_argument("--chunks", nargs="*", help="sweep_chunk names, e.g. fig13b_000 "
                     "(default: every chunk file of the run)")
+    ap.add_argument("--save", help="directory for the new indicator datasets (<chunk>.nc)")
     args = ap.parse_args()
     run, config = Path(args.run), load_config(args.config)
     chunks = args.chunks or sorted(f"{p.parent.name}_{p.stem[5:]}"
@@ -64,6 +69,9 @@ def main() -> None:
         t0 = time.process_time()
         new = ANALYSE_CHUNK.run(cfg, inputs, {}, sweep=sweep, chunk=chunk)["indicators"]
         cpu = time.process_time() - t0
+        if args.save:
+            Path(args.save).mkdir(parents=True, exist_ok=True)
+            new.to_netcdf(Path(args.save) / f"{item}.nc")
         old = xr.open_dataset(run / "sweeps" / sweep / f"indicators{chunk}.nc")
         keep = old.regime.values != DIVERGED
         periods = new.record_periods.values

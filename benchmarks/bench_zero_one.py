@@ -27,7 +27,7 @@ from harness import append_results  # noqa: E402
 
 COLUMNS = [("series", "series", "s"), ("n", "N", "d"), ("tree", "tree", "s"),
            ("k_statistics_ms", "k_statistics ms", ".2f"), ("test_ms", "zero_one_test ms", ".2f"),
-           ("early_ms", "early exit ms", ".2f"), ("dk", "max |ΔK_c| vs before", ".1e")]
+           ("early_ms", "early exit ms", ".2f"), ("dk", "max abs ΔK_c vs before", ".1e")]
 
 
 def series(name: str, n: int, shift: int) -> np.ndarray:
