@@ -12,14 +12,31 @@ orbit (a fixed point of the Poincaré map, range ≈ 0) still gets a finite tole
 (not only the first few): a chaotic orbit cannot pass this over a few hundred points,
 which is what makes the test robust against false periodicity.  All quantities are in the
 units of the points (the pipeline's are dimensionless, in units of b_c and b_c ω_n).
+
+The loops are compiled with numba (:mod:`.periodicity_loops`: cached, single-threaded,
+strict IEEE): every comparison is the floating-point operation of the definition
+(|x_a − x_b| ≤ tol, box bounds), so the integers are those of the plain-numpy definitions
+(tests/analysis/test_periodicity.py).
 """
 
 from __future__ import annotations
+
+import operator
 
 import numpy as np
 
 MAX_PERIOD = 32
 """Largest period the pipeline labels (docs/model.md#analysis: n ≤ 32)."""
+
+_ABSOLUTE_FLOOR = 1.0e-12
+"""Default last-resort floor of :func:`attractor_size` (units of the points)."""
+
+
+def _loops():
+    """The compiled loops, imported on first use: modules that only need ``MAX_PERIOD``
+    (regime tables, figures) then import no numba."""
+    from . import periodicity_loops
+    return periodicity_loops
 
 
 def _as_points(points) -> np.ndarray:
@@ -29,11 +46,19 @@ def _as_points(points) -> np.ndarray:
     if x.ndim != 2 or x.shape[0] == 0:
         raise ValueError(f"points must be a non-empty (n_periods, n_states) array; got shape "
                          f"{np.shape(points)}")
-    return x
+    return np.ascontiguousarray(x)   # one compiled specialisation
+
+
+def _size(x: np.ndarray, rows: np.ndarray, magnitude_floor: float,
+          absolute_floor: float) -> float:
+    spread, magnitude, count = _loops().spread_magnitude(x, rows)
+    if count == 0:
+        return float("nan")
+    return max(spread, magnitude_floor * magnitude, absolute_floor)
 
 
 def attractor_size(points, *, magnitude_floor: float = 1.0e-2,
-                   absolute_floor: float = 1.0e-12) -> float:
+                   absolute_floor: float = _ABSOLUTE_FLOOR) -> float:
     """Size of the recorded attractor, in the units of ``points``.
 
     ``size = max( max_j range_j, magnitude_floor × max_j max_k |x_kj|, absolute_floor )``:
@@ -47,24 +72,34 @@ def attractor_size(points, *, magnitude_floor: float = 1.0e-2,
     absolute_floor : last-resort floor (units of the points), for points all at zero.
     """
     x = _as_points(points)
-    finite = x[np.all(np.isfinite(x), axis=1)]
-    if finite.size == 0:
-        return float("nan")
-    spread = float(np.max(np.ptp(finite, axis=0)))
-    magnitude = float(np.max(np.abs(finite)))
-    return max(spread, magnitude_floor * magnitude, absolute_floor)
+    return _size(x, _loops().finite_rows(x), magnitude_floor, absolute_floor)
+
+
+def _tolerance(x, rows, rel_tol, scale, magnitude_floor) -> float:
+    if not (np.isfinite(rel_tol) and rel_tol > 0):
+        raise ValueError(f"rel_tol must be a positive finite number; got {rel_tol!r}")
+    if scale is not None and not (np.isfinite(scale) and scale > 0):
+        raise ValueError(f"scale must be a positive finite number; got {scale!r}")
+    size = scale if scale is not None else _size(x, rows, magnitude_floor, _ABSOLUTE_FLOOR)
+    return rel_tol * size
 
 
 def point_tolerance(points, rel_tol: float, *, scale: float | None = None,
                     magnitude_floor: float = 1.0e-2) -> float:
     """Absolute tolerance ``rel_tol × size`` (size from :func:`attractor_size` unless
     ``scale`` is given, e.g. the range of the continuous trajectory)."""
-    if not (np.isfinite(rel_tol) and rel_tol > 0):
-        raise ValueError(f"rel_tol must be a positive finite number; got {rel_tol!r}")
-    if scale is not None and not (np.isfinite(scale) and scale > 0):
-        raise ValueError(f"scale must be a positive finite number; got {scale!r}")
-    size = scale if scale is not None else attractor_size(points, magnitude_floor=magnitude_floor)
-    return rel_tol * size
+    x = _as_points(points)
+    return _tolerance(x, _loops().finite_rows(x), rel_tol, scale, magnitude_floor)
+
+
+def _period(x, rel_tol, max_period, scale, magnitude_floor) -> int:
+    if max_period < 1:
+        raise ValueError(f"max_period must be >= 1; got {max_period!r}")
+    if not _loops().all_finite(x):
+        return 0
+    tol = _tolerance(x, np.ones(x.shape[0], dtype=bool), rel_tol, scale, magnitude_floor)
+    n_max = operator.index(min(max_period, x.shape[0] // 2))
+    return int(_loops().smallest_period(x, float(tol), n_max))
 
 
 def detect_period(points, rel_tol: float = 1.0e-3, max_period: int = MAX_PERIOD, *,
@@ -84,18 +119,7 @@ def detect_period(points, rel_tol: float = 1.0e-3, max_period: int = MAX_PERIOD,
     scale : attractor size to use instead of :func:`attractor_size` (units of points).
     magnitude_floor : see :func:`attractor_size`.
     """
-    x = _as_points(points)
-    if max_period < 1:
-        raise ValueError(f"max_period must be >= 1; got {max_period!r}")
-    if not np.all(np.isfinite(x)):
-        return 0
-    tol = point_tolerance(x, rel_tol, scale=scale, magnitude_floor=magnitude_floor)
-    n_points = x.shape[0]
-    for n in range(1, min(max_period, n_points // 2) + 1):
-        # the first pair rejects most n of a non-periodic record at once
-        if np.all(np.abs(x[n] - x[0]) <= tol) and np.all(np.abs(x[n:] - x[:-n]) <= tol):
-            return n
-    return 0
+    return _period(_as_points(points), rel_tol, max_period, scale, magnitude_floor)
 
 
 def count_distinct(points, rel_tol: float = 1.0e-3, *, scale: float | None = None,
@@ -107,34 +131,11 @@ def count_distinct(points, rel_tol: float = 1.0e-3, *, scale: float | None = Non
     the number of recorded points.  Non-finite points are ignored.
     """
     x = _as_points(points)
-    x = x[np.all(np.isfinite(x), axis=1)]
-    if x.shape[0] == 0:
+    rows = _loops().finite_rows(x)
+    if not rows.any():
         return 0
-    tol = point_tolerance(x, rel_tol, scale=scale, magnitude_floor=magnitude_floor)
-    if x.shape[0] > _PAIRWISE_MAX:  # long records: one pass per cluster
-        remaining = x
-        count = 0
-        while remaining.shape[0]:
-            same = np.all(np.abs(remaining - remaining[0]) <= tol, axis=1)
-            remaining = remaining[~same]
-            count += 1
-        return count
-    # the same greedy clusters from the pairwise table (a stored record: ~10x faster)
-    same = np.ones((x.shape[0], x.shape[0]), dtype=bool)
-    for k in range(x.shape[1]):   # per state: a reduction over a short last axis is slow
-        same &= np.abs(x[:, None, k] - x[None, :, k]) <= tol
-    remaining = np.ones(x.shape[0], dtype=bool)
-    count = 0
-    for i in range(x.shape[0]):
-        if remaining[i]:
-            remaining &= ~same[i]
-            count += 1
-    return count
-
-
-_PAIRWISE_MAX = 2000
-"""Longest record whose distinct points are counted from the pairwise table (memory N²)."""
-
+    tol = _tolerance(x, rows, rel_tol, scale, magnitude_floor)
+    return int(_loops().greedy_leaders(x, rows, float(tol)))
 
 
 def band_period(points, max_period: int = MAX_PERIOD, *, rel_tol: float = 1.0e-3,
@@ -161,24 +162,7 @@ def band_period(points, max_period: int = MAX_PERIOD, *, rel_tol: float = 1.0e-3
     rel_tol, scale, magnitude_floor : the strict period test, see :func:`detect_period`.
     """
     x = _as_points(points)
-    if not np.all(np.isfinite(x)) or detect_period(x, rel_tol, max_period, scale=scale,
-                                                   magnitude_floor=magnitude_floor):
+    if not _loops().all_finite(x) or _period(x, rel_tol, max_period, scale, magnitude_floor):
         return 0
-    for n in range(2, min(max_period, x.shape[0] // 2) + 1):
-        lo, hi = _phase_boxes(x, n)
-        separated = ((hi[:, None, :] < lo[None, :, :]) | (hi[None, :, :] < lo[:, None, :])).any(-1)
-        np.fill_diagonal(separated, True)
-        if separated.all():
-            return n
-    return 0
-
-
-def _phase_boxes(x: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray]:
-    """Per phase i < n, the bounding box (min, max per state) of x[i], x[i + n], …"""
-    full = (x.shape[0] // n) * n
-    blocks = x[:full].reshape(-1, n, x.shape[1])
-    lo, hi = blocks.min(axis=0), blocks.max(axis=0)
-    rest = x[full:]   # the first len(rest) phases have one more point
-    lo[:len(rest)] = np.minimum(lo[:len(rest)], rest)
-    hi[:len(rest)] = np.maximum(hi[:len(rest)], rest)
-    return lo, hi
+    n_max = operator.index(min(max_period, x.shape[0] // 2))
+    return int(_loops().smallest_band_period(x, n_max))
