@@ -10,7 +10,7 @@ import numpy as np
 
 from . import kernel, variants
 from .parameters import GearModel
-from .tables import build_tables
+from .tables import batch_tables
 
 
 @dataclass
@@ -52,21 +52,12 @@ class Integrator:
 
     def prepare(self, models: Sequence[GearModel]):
         """Tables (B, N, 3, Q), steps (B, N) and parameters (B, 16) of the batch."""
-        tabs, hs, pars, grid = [], [], [], None
         if len({m.uses_variant_kernel for m in models}) > 1:
             raise ValueError("a batch mixes eq. (37) models with friction-model variants")
-        for m in models:
-            g, h, tab = build_tables(m, self.steps)
-            if grid is not None and not np.array_equal(g, grid):
-                raise ValueError("models of one batch must share the step grid (same gear)")
-            grid = g
-            tabs.append(tab)
-            hs.append(h)
-            pars.append(variants.parameter_vector(m) if m.uses_variant_kernel
-                        else m.parameter_vector())
-        tab = np.ascontiguousarray(np.stack(tabs))
-        h = np.ascontiguousarray(np.stack(hs))
-        par = np.ascontiguousarray(np.stack(pars))
+        grid, h, tab = batch_tables(models, self.steps)
+        par = np.ascontiguousarray(np.stack([
+            variants.parameter_vector(m) if m.uses_variant_kernel else m.parameter_vector()
+            for m in models]))
         return grid, tab, h, par
 
     def run(self, models: Sequence[GearModel], initial: np.ndarray, n_transient: int,

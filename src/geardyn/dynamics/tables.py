@@ -15,6 +15,7 @@ Table layout ``tab[step, node, quantity]`` with quantities ``Q_*`` below.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -27,10 +28,15 @@ N_QUANTITIES = 5
 _EDGE = 1e-12  # one-sided limits at breakpoints, in mesh periods
 _SPLINES: dict = {}  # segment splines by content (segment_interp)
 _PHASE_MEMO: dict = {}  # phase functions that a sweep's values share, by content (_memo)
+_GRIDS: dict = {}  # step grid and node phases by (gear pair, steps) (_node_grid)
+_GRID_KEYS: dict = {}  # id -> (array, content key) of the node phases _GRIDS owns
 
 
 def _key(x) -> tuple:
     """A content key of an array-like (shape and bytes)."""
+    hit = _GRID_KEYS.get(id(x))
+    if hit is not None and hit[0] is x:  # a memoised node-phase array: its key is known
+        return hit[1]
     a = np.asarray(x, float)
     return a.shape, a.tobytes()
 
@@ -273,9 +279,17 @@ def error_acceleration(model: GearModel, phi: np.ndarray) -> np.ndarray:
     return out
 
 
+def _flat(phi) -> np.ndarray:
+    """Phases ``phi`` as a flat array in [0, 1); a memoised node-phase array as it is."""
+    hit = _GRID_KEYS.get(id(phi))
+    if hit is not None and hit[0] is phi:
+        return phi
+    return np.asarray(phi, float).ravel() % 1.0
+
+
 def phase_quantities(model: GearModel, phi: np.ndarray, cache: dict | None = None) -> np.ndarray:
     """All tabulated quantities at phases ``phi`` (any shape) → shape phi.shape + (Q,)."""
-    flat = np.asarray(phi, float).ravel() % 1.0
+    flat = _flat(phi)
     gamma, s = friction_terms(model, flat, cache)
     q = np.stack([stiffness(model, flat, cache), gamma, s, backlash(model, flat),
                   error_acceleration(model, flat)], axis=-1)
@@ -308,7 +322,7 @@ def variant_quantities(model: GearModel, phi: np.ndarray, cache: dict | None = N
     those of :func:`phase_quantities`, then ē′ and per pair j: c_j μ_j, the dimensionless
     arm g_j = m_e (L_s,j r_bs/I_s + L_p,j r_bp/I_p) (Γ = Σ c_j μ_j λ_j g_j), the rigid
     sliding velocity v̄⁰_j = (ω_s L_s,j − ω_p L_p,j)/(b_c ω_n) and λ_j."""
-    flat = np.asarray(phi, float).ravel() % 1.0
+    flat = _flat(phi)
     pair = model.pair
     if pair.max_pairs > VARIANT_PAIRS:
         from ..errors import ConfigError
@@ -331,13 +345,77 @@ def variant_quantities(model: GearModel, phi: np.ndarray, cache: dict | None = N
     return out
 
 
+def _node_grid(pair, steps_per_period: int):
+    """(grid (N+1,), step lengths in mesh periods (N,), node phases (N·3,) in [0, 1)) of
+    one gear pair, read-only: computed once, since every value of a study shares them
+    (building them was a third of a table build)."""
+    key = (pair, steps_per_period)
+    out = _GRIDS.get(key)
+    if out is None:
+        if len(_GRIDS) > 16:
+            _GRIDS.clear()
+            _GRID_KEYS.clear()
+        grid = step_grid(pair.breakpoint_phases(), steps_per_period)
+        out = grid, np.diff(grid), node_phases(grid).ravel() % 1.0
+        for a in out:
+            a.setflags(write=False)
+        _GRID_KEYS[id(out[2])] = (out[2], (out[2].shape, out[2].tobytes()))
+        _GRIDS[key] = out
+    return out
+
+
 def build_tables(model: GearModel, steps_per_period: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(grid phases (N+1,), step lengths in τ (N,), tables (N, 3, Q)) for one model."""
-    grid = step_grid(model.pair.breakpoint_phases(), steps_per_period)
-    period = 2.0 * math.pi / model.omega  # mesh period in τ
-    h = np.diff(grid) * period
-    phases = node_phases(grid)
+    grid, dphi, phases = _node_grid(model.pair, steps_per_period)
     if model.uses_variant_kernel:
-        return grid, h, variant_quantities(model, phases.ravel()).reshape(
-            phases.shape + (N_VARIANT_QUANTITIES,))
-    return grid, h, phase_quantities(model, phases)
+        tab = variant_quantities(model, phases)
+    else:
+        tab = phase_quantities(model, phases)
+    return grid, _step_lengths(dphi, model), tab.reshape(dphi.shape + (3, tab.shape[-1]))
+
+
+def _step_lengths(dphi: np.ndarray, model: GearModel) -> np.ndarray:
+    period = 2.0 * math.pi / model.omega  # mesh period in τ
+    return dphi * period
+
+
+_MODEL_FIELDS = tuple(f.name for f in dataclasses.fields(GearModel) if f.name != "omega")
+
+
+def _differs_only_in_omega(a: GearModel, b: GearModel) -> bool:
+    """True when every field but Ω is the same object or an equal scalar (the values of a
+    speed sweep: :meth:`GearModel.with_scalar` keeps the other fields' objects)."""
+    for name in _MODEL_FIELDS:
+        x, y = getattr(a, name), getattr(b, name)
+        if x is not y and not (isinstance(x, (float, int, str)) and type(x) is type(y)
+                               and x == y):
+            return False
+    return True
+
+
+def batch_tables(models, steps_per_period: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(grid (N+1,), step lengths (B, N), tables (B, N, 3, Q)) of a batch of models that
+    share the gear, as :func:`build_tables` per model.  A model that differs from the
+    previous fully built one only in Ω shares its columns but those that depend on Ω:
+    ē″ (eq. (33)) and, with ``friction.model: ehl`` (read at the pinion speed of Ω), Γ and
+    S; so a speed sweep builds one table per batch, not one per value."""
+    grid, hs, tabs, ref = None, [], [], None
+    for m in models:
+        g, dphi, phases = _node_grid(m.pair, steps_per_period)
+        if grid is not None and g is not grid and not np.array_equal(g, grid):
+            raise ValueError("models of one batch must share the step grid (same gear)")
+        grid = g
+        if (ref is not None and not m.uses_variant_kernel
+                and _differs_only_in_omega(ref[0], m)):
+            tab = ref[1].copy()
+            flat = tab.reshape(-1, N_QUANTITIES)
+            flat[:, Q_ERROR_ACCEL] = error_acceleration(m, phases)
+            if m.friction_model == "ehl":
+                flat[:, Q_GAMMA], flat[:, Q_FRICTION] = friction_terms(m, phases)
+            hs.append(_step_lengths(dphi, m))
+        else:
+            _, h, tab = build_tables(m, steps_per_period)
+            ref = m, tab
+            hs.append(h)
+        tabs.append(tab)
+    return grid, np.stack(hs), np.stack(tabs)
