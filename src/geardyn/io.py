@@ -46,10 +46,12 @@ from datetime import datetime, timezone
 from functools import lru_cache
 from importlib import metadata
 from pathlib import Path
-from typing import Any, Mapping
+from typing import TYPE_CHECKING, Any, Mapping
 
 import numpy as np
-import xarray as xr
+
+if TYPE_CHECKING:  # imported where a dataset is opened: the Snakefile's parse reads none
+    import xarray as xr
 
 from . import __version__
 from .errors import DatasetError
@@ -324,6 +326,8 @@ def read_dataset(path: str | Path) -> xr.Dataset:
     longer match the digest in its provenance raises :class:`DatasetError` naming it
     (delete it and rerun).
     """
+    import xarray as xr
+
     advice = "it is truncated or corrupt: delete it and run the same command again"
     try:
         with xr.open_dataset(path, engine="netcdf4") as ds:

@@ -22,11 +22,9 @@ from ..dynamics.parameters import GearModel
 from ..dynamics.stage import LABELS, SWEEP_CHUNK
 from ..dynamics.sweep import ChunkJob, assemble, by_parameter, run_chunks
 from ..commands import upstream_datasets
+from .sections import EVALUATION_SECTIONS
 from .space import apply
 
-EVALUATION_SECTIONS = ("gear", "material", "operating", "lubricant", "friction", "stiffness",
-                       "backlash", "dynamics", "solver", "analysis")
-"""The sections an evaluation's integrations and labels depend on (with its sweeps)."""
 RESOLUTION_KEYS = ("points", "chunks", "overlap", "transient_periods", "recorded_periods",
                    "extend_record")
 ROW_KEYS = ("sweep", "figure", "panel", "parameter", "unit", "kind", "regime",

@@ -11,8 +11,7 @@ from pathlib import Path
 from typing import Mapping
 
 from ..stage import Output, Stage, open_inputs, write_output
-
-from .evaluate import EVALUATION_SECTIONS
+from .sections import EVALUATION_SECTIONS
 
 
 def _evaluation_slice(config: Mapping) -> dict:

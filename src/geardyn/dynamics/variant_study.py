@@ -13,18 +13,18 @@ from __future__ import annotations
 
 import copy
 import json
-from typing import Mapping, Sequence
+from typing import TYPE_CHECKING, Mapping, Sequence
 
 import numpy as np
-import xarray as xr
 
 from ..analysis.tables import paper_rows
 from ..config import set_by_path, validate_config
 from ..errors import ConfigError
-from ..analysis.record_extension import analyse_chunk, with_indicators
 from .parameters import GearModel
 from .stage import LABELS
-from .sweep import ChunkJob, by_parameter, run_chunks
+
+if TYPE_CHECKING:
+    import xarray as xr
 
 # (figure, regime, statement kind, bound) of the paper's statements the table compares
 QUANTITIES = {
@@ -61,6 +61,11 @@ def variant_config(config: Mapping, name: str) -> dict:
 def study_sweep(config: Mapping, name: str, mesh_stiffness=None,
                 friction_table=None) -> xr.Dataset:
     """Sweep ``name`` at the study resolution, integrated and labelled (regime codes)."""
+    # here, not at the top: the Snakefile's parse checks every variant with variant_config
+    # and needs no kernel (numba, xarray: 0.6 CPU-s)
+    from ..analysis.record_extension import analyse_chunk, with_indicators
+    from .sweep import ChunkJob, by_parameter, run_chunks
+
     # one unchunked chain per direction
     sweep = {**config["sweeps"][name], "points": config["model_variants"]["points"],
              "chunks": 1, "chains": 1, "overlap": 0}

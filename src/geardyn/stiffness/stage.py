@@ -10,10 +10,9 @@ the ISO 6336-1 values.  :func:`summary` gives the CLI numbers.
 from __future__ import annotations
 
 import math
-from typing import Mapping
+from typing import TYPE_CHECKING, Mapping
 
 import numpy as np
-import xarray as xr
 
 from ..geometry import GearPair
 from ..stage import Output, Stage, write_output
@@ -23,6 +22,9 @@ from .iso6336 import iso_stiffness
 from .potential_energy import ToothProfile
 from .ltca import (MeshPositions, Modifications, fit_deflection, fit_stiffness,
                    pair_compliance, solve_load_sharing)
+
+if TYPE_CHECKING:  # imported by the stage's run: the Snakefile's parse builds no dataset
+    import xarray as xr
 
 
 def friction_list(stiffness_cfg: Mapping) -> list[float]:
@@ -48,6 +50,8 @@ def contact_law(pair: GearPair, pos: MeshPositions, model: str, width: float):
 def compute_mesh_stiffness(config: Mapping) -> xr.Dataset:
     """Dataset of the stiffness stage for a validated config (sections gear, material,
     operating, stiffness).  Names and units: docs/stiffness.md, 'Dataset'."""
+    import xarray as xr
+
     pair = GearPair.from_config(config)
     st = config["stiffness"]
     n = int(st["positions"])
