@@ -12,7 +12,7 @@ from typing import Mapping
 
 import numpy as np
 
-from ..dynamics.sweep import chunk_range
+from ..dynamics.chunks import chunk_range
 
 
 def outer_values(spec: Mapping) -> np.ndarray:
