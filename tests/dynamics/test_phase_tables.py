@@ -32,3 +32,50 @@ def test_a_changed_table_is_not_served_from_the_cache(model):
     a = tables.stiffness(_table_model(model, wave), phi)
     b = tables.stiffness(_table_model(model, 2.0 * wave), phi)
     np.testing.assert_allclose(b, 2.0 * a, rtol=1e-12)   # linear in the samples
+
+
+def _fresh(model, steps):
+    """build_tables of one model without the memoised grid: expected values."""
+    grid = tables.step_grid(model.pair.breakpoint_phases(), steps)
+    tab = tables.phase_quantities(model, tables.node_phases(grid))
+    return grid, np.diff(grid) * (2.0 * np.pi / model.omega), tab
+
+
+def _assert_batch_is_per_model(models, steps=64):
+    grid, h, tab = tables.batch_tables(models, steps)
+    assert tab.shape == (len(models), steps, 3, tables.N_QUANTITIES)
+    for b, m in enumerate(models):
+        g, hb, tb = _fresh(m, steps)
+        assert np.array_equal(grid, g) and np.array_equal(h[b], hb)
+        assert np.array_equal(tab[b], tb), f"model {b}"
+
+
+def test_a_batch_of_speeds_shares_all_but_the_speed_columns(model):
+    # Ω values share the ω-free columns; a μ0 change in between forces a full build
+    models = [model.with_scalar("omega", w) for w in (0.7, 1.3, 2.9)]
+    models += [models[0].with_scalar("friction_coefficient", 0.08),
+               models[1].with_scalar("omega", 3.1)]
+    _assert_batch_is_per_model(models)
+    _, _, tab = tables.batch_tables(models, 64)
+    # ē″ ∝ Ω² (eq. (33)): the shared table's column was recomputed per value
+    np.testing.assert_allclose(tab[1, ..., tables.Q_ERROR_ACCEL],
+                               tab[0, ..., tables.Q_ERROR_ACCEL] * (1.3 / 0.7) ** 2, rtol=1e-12)
+
+
+def test_a_batch_of_speeds_with_ehl_friction_reads_the_table_per_speed():
+    from geardyn.config import load_config
+    from geardyn.dynamics.parameters import GearModel
+    from geardyn.friction.table import build_friction_table
+
+    small = ["dynamics.mesh_stiffness.source=rectangular", "dynamics.load_sharing=linear",
+             "friction.model=ehl", "friction.table.slide_roll=[0.0, 0.5, 2.0]",
+             "friction.table.entrainment_speed=[1.0, 4.0, 12.0]",
+             "friction.table.load_per_width=[30000.0, 200000.0]",
+             "friction.table.radius_points=2", "friction.table.path_points=21"]
+    config = load_config(None, small)
+    base = GearModel.from_config(config, friction_table=build_friction_table(config, workers=1))
+    models = [base.with_scalar("omega", w) for w in (0.6, 1.9, 3.2)]
+    _assert_batch_is_per_model(models)
+    _, _, tab = tables.batch_tables(models, 64)
+    # the EHL μ depends on the entrainment speed, so S differs between speeds
+    assert not np.array_equal(tab[0, ..., tables.Q_FRICTION], tab[2, ..., tables.Q_FRICTION])
