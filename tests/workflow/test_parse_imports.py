@@ -1,0 +1,32 @@
+"""The Snakefile's parse loads no kernel or dataset library: every stage declaration and
+every module a rule file imports at parse time stays free of numba, xarray and scipy
+(together ~1 CPU-s of each `snakemake` start; benchmarks/RESULTS.md, "Job path")."""
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import geardyn
+
+# what the Snakefile and workflow/rules/*.smk import, and what their parse-time checks call
+PARSE = """
+import sys
+from geardyn.config import workflow_config, subtree
+from geardyn.stage import all_stages, module_digest
+from geardyn.calibration.space import check_space
+from geardyn.calibration.stage import point_name
+from geardyn.plotting.labels import scalars_label
+from geardyn.maps.grid import sweeps_in_plane, tiles
+import geardyn.dynamics.variant_study  # model_variants.smk validates every variant
+all_stages()
+print(" ".join(m for m in ("numba", "xarray", "scipy", "matplotlib") if m in sys.modules))
+"""
+
+
+def test_the_parse_imports_no_kernel_or_dataset_library():
+    src = str(Path(geardyn.__file__).resolve().parents[1])   # the geardyn under test
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join(
+        filter(None, [src, os.environ.get("PYTHONPATH")]))}
+    out = subprocess.run([sys.executable, "-c", PARSE], capture_output=True, text=True,
+                         check=True, env=env).stdout.strip()
+    assert out == "", f"imported at parse time: {out}"
