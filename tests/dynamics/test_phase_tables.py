@@ -79,3 +79,19 @@ def test_a_batch_of_speeds_with_ehl_friction_reads_the_table_per_speed():
     _, _, tab = tables.batch_tables(models, 64)
     # the EHL μ depends on the entrainment speed, so S differs between speeds
     assert not np.array_equal(tab[0, ..., tables.Q_FRICTION], tab[2, ..., tables.Q_FRICTION])
+
+
+def test_a_batch_of_other_swept_scalars_equals_per_model_builds(model):
+    # each sweepable scalar (geardyn.sweepable) and a fractal backlash, mixed in one batch
+    sweeps = {"half_backlash": (2e-5, 4e-5, 6e-5), "friction_coefficient": (0.0, 0.05, 0.09),
+              "mesh_damping_ratio": (0.03, 0.08), "ste_amplitude": (2e-6, 8e-6)}
+    for name, values in sweeps.items():
+        _assert_batch_is_per_model([model.with_scalar(name, v) for v in values])
+    from geardyn.config import load_config
+    from geardyn.dynamics.parameters import GearModel
+
+    fractal = GearModel.from_config(load_config(overrides=[
+        "dynamics.mesh_stiffness.source=rectangular", "dynamics.load_sharing=linear",
+        "backlash.model=fractal"]))
+    _assert_batch_is_per_model([fractal.with_scalar("half_backlash", v) for v in (2e-5, 5e-5)]
+                               + [fractal.with_scalar("omega", 1.7)])

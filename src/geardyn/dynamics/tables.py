@@ -379,43 +379,69 @@ def _step_lengths(dphi: np.ndarray, model: GearModel) -> np.ndarray:
     return dphi * period
 
 
-_MODEL_FIELDS = tuple(f.name for f in dataclasses.fields(GearModel) if f.name != "omega")
+# The fields the sweepable scalars (geardyn.sweepable) set, with the table columns that
+# read them; the other columns of a model that differs from another only in these are the
+# other's.  Ω also sets the pinion speed of the EHL friction, μ0 the friction-dependent
+# stiffness (both below); the mesh damping is not tabulated.
+_SCALAR_COLUMNS = {
+    "omega": (Q_ERROR_ACCEL,), "ste_amplitudes": (Q_ERROR_ACCEL,),
+    "ste_phases": (Q_ERROR_ACCEL,), "half_backlash": (Q_BACKLASH,),
+    "backlash_settings": (Q_BACKLASH,), "friction_coefficient": (Q_GAMMA, Q_FRICTION),
+    "mesh_damping_ratio": (), "mesh_damping": (),
+}
+_MODEL_FIELDS = tuple(f.name for f in dataclasses.fields(GearModel))
 
 
-def _differs_only_in_omega(a: GearModel, b: GearModel) -> bool:
-    """True when every field but Ω is the same object or an equal scalar (the values of a
-    speed sweep: :meth:`GearModel.with_scalar` keeps the other fields' objects)."""
+def _changed_columns(a: GearModel, b: GearModel) -> set | None:
+    """The table columns of ``b`` that may differ from those of ``a``, or None when ``b``
+    differs in another field (then it is built in full).  Other fields are compared by
+    identity (:meth:`GearModel.with_scalar` keeps their objects), scalars by value."""
+    if a.uses_variant_kernel or b.uses_variant_kernel:
+        return None
+    columns: set = set()
     for name in _MODEL_FIELDS:
         x, y = getattr(a, name), getattr(b, name)
-        if x is not y and not (isinstance(x, (float, int, str)) and type(x) is type(y)
-                               and x == y):
-            return False
-    return True
+        if x is y:
+            continue
+        if name not in _SCALAR_COLUMNS:
+            if type(x) is type(y) and isinstance(x, (float, int, str)) and x == y:
+                continue
+            return None
+        columns.update(_SCALAR_COLUMNS[name])
+        if name == "omega" and b.friction_model == "ehl":
+            columns.update((Q_GAMMA, Q_FRICTION))
+        if name == "friction_coefficient" and b.friction_dependent_stiffness:
+            columns.add(Q_STIFFNESS)
+    return columns
 
 
 def batch_tables(models, steps_per_period: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(grid (N+1,), step lengths (B, N), tables (B, N, 3, Q)) of a batch of models that
     share the gear, as :func:`build_tables` per model.  A model that differs from the
-    previous fully built one only in Ω shares its columns but those that depend on Ω:
-    ē″ (eq. (33)) and, with ``friction.model: ehl`` (read at the pinion speed of Ω), Γ and
-    S; so a speed sweep builds one table per batch, not one per value."""
+    previous fully built one only in swept scalars (Ω, b_h, μ0, ζ, ē_1) takes its table
+    and recomputes the columns that read them, so a sweep builds one table per batch."""
     grid, hs, tabs, ref = None, [], [], None
     for m in models:
         g, dphi, phases = _node_grid(m.pair, steps_per_period)
         if grid is not None and g is not grid and not np.array_equal(g, grid):
             raise ValueError("models of one batch must share the step grid (same gear)")
         grid = g
-        if (ref is not None and not m.uses_variant_kernel
-                and _differs_only_in_omega(ref[0], m)):
-            tab = ref[1].copy()
-            flat = tab.reshape(-1, N_QUANTITIES)
-            flat[:, Q_ERROR_ACCEL] = error_acceleration(m, phases)
-            if m.friction_model == "ehl":
-                flat[:, Q_GAMMA], flat[:, Q_FRICTION] = friction_terms(m, phases)
-            hs.append(_step_lengths(dphi, m))
-        else:
+        columns = None if ref is None else _changed_columns(ref[0], m)
+        if columns is None:
             _, h, tab = build_tables(m, steps_per_period)
             ref = m, tab
-            hs.append(h)
+        else:
+            tab = ref[1].copy()
+            flat = tab.reshape(-1, N_QUANTITIES)
+            if Q_STIFFNESS in columns:
+                flat[:, Q_STIFFNESS] = stiffness(m, phases)
+            if Q_GAMMA in columns:
+                flat[:, Q_GAMMA], flat[:, Q_FRICTION] = friction_terms(m, phases)
+            if Q_BACKLASH in columns:
+                flat[:, Q_BACKLASH] = backlash(m, phases)
+            if Q_ERROR_ACCEL in columns:
+                flat[:, Q_ERROR_ACCEL] = error_acceleration(m, phases)
+            h = _step_lengths(dphi, m)
+        hs.append(h)
         tabs.append(tab)
     return grid, np.stack(hs), np.stack(tabs)
