@@ -29,7 +29,6 @@ from __future__ import annotations
 
 import functools
 
-import numba
 import numpy as np
 
 C_RANGE = (np.pi / 5.0, 4.0 * np.pi / 5.0)
@@ -88,65 +87,6 @@ def _fft_size(m: int) -> int:
     return min(two, three)
 
 
-@numba.njit(cache=True)
-def _translation(phi, phase, rows, z, c2):
-    """z[r, :N] = p_c + i q_c = Σ_{j' ≤ j} φ(j') e^{i j' c}, c of table row ``rows[r]``
-    (GM09 eq. (2.1)), the same sequential sums, to the bit, as np.cumsum; zeros after N
-    (the FFT's padding); c2[r, j] = Σ_{j' < j} |z_j'|²."""
-    n = phi.size
-    for r in range(rows.size):
-        re, im, s = 0.0, 0.0, 0.0
-        c2[r, 0] = 0.0
-        for j in range(n):
-            w = phase[rows[r], j]
-            re += phi[j] * w.real
-            im += phi[j] * w.imag
-            z[r, j] = complex(re, im)
-            s += re * re + im * im
-            c2[r, j + 1] = s
-        z[r, n:] = 0.0
-
-
-@numba.njit(cache=True)
-def _even_power(f, even):
-    """Even part of the power |f|² (rows of the FFT of z): Re ifft(|f|²) = irfft(even),
-    stored complex (imaginary part 0) because scipy's irfft copies a real input to complex."""
-    m = f.shape[1]
-    for r in range(f.shape[0]):
-        even[r, 0] = complex(f[r, 0].real * f[r, 0].real + f[r, 0].imag * f[r, 0].imag, 0.0)
-        for i in range(1, even.shape[1]):
-            a, b = f[r, i], f[r, m - i]
-            even[r, i] = complex((a.real * a.real + a.imag * a.imag
-                                  + (b.real * b.real + b.imag * b.imag)) * 0.5, 0.0)
-
-
-@numba.njit(cache=True)
-def _correlations(c2, acf, mean_sq, osc, rows, k):
-    """K_c of each row from the cumulative sums c2 of |z|² and the autocorrelation of z
-    (``acf[:, n]`` = Σ_j Re z_{j+n} z̄_j): M_c(n), D_c(n), corr(ξ, D_c) (GM09 (2.2)–(3.1))."""
-    n, n_cut = c2.shape[1] - 1, acf.shape[1] - 1
-    d = np.empty(n_cut)
-    xi_mean = 0.5 * (n_cut + 1)
-    xi2 = 0.0
-    for lag in range(1, n_cut + 1):
-        xi2 += (lag - xi_mean) ** 2
-    for r in range(c2.shape[0]):
-        d_sum = 0.0
-        for lag in range(1, n_cut + 1):
-            # Σ_{j<N−n}|z_j|² + Σ_{j≥n}|z_j|² − 2 Σ_j Re z_{j+n} z̄_j, over the N − n pairs
-            msd = (c2[r, n - lag] + (c2[r, n] - c2[r, lag]) - 2.0 * acf[r, lag]) / (n - lag)
-            d[lag - 1] = msd - mean_sq * osc[rows[r], lag - 1]
-            d_sum += d[lag - 1]
-        d_mean = d_sum / n_cut
-        num, dd2 = 0.0, 0.0
-        for lag in range(1, n_cut + 1):
-            dd = d[lag - 1] - d_mean
-            num += dd * (lag - xi_mean)
-            dd2 += dd * dd
-        denom = np.sqrt(xi2 * dd2)
-        k[r] = num / denom if denom > 0 else 0.0
-
-
 def k_statistics(series, c: np.ndarray, n_cut: int | None = None,
                  rows: np.ndarray | None = None) -> np.ndarray:
     """K_c for each frequency in ``c`` (GM09 eq. (3.1)), or for ``c[rows]`` only; ``n_cut``
@@ -160,6 +100,8 @@ def k_statistics(series, c: np.ndarray, n_cut: int | None = None,
     """
     import scipy.fft
 
+    from . import zero_one_loops as loops   # numba on first use (not at the parse)
+
     phi = np.asarray(series, dtype=float)
     n = phi.size
     if n_cut is None:
@@ -172,13 +114,13 @@ def k_statistics(series, c: np.ndarray, n_cut: int | None = None,
     m = _fft_size(n + n_cut + 1)
     z = np.empty((rows.size, m), dtype=complex)       # padded here: no copy in the FFT
     c2 = np.empty((rows.size, n + 1))
-    _translation(phi, _phase_factors(n, key), rows, z, c2)
+    loops.translation(phi, _phase_factors(n, key), rows, z, c2)
     f = scipy.fft.fft(z, axis=1, overwrite_x=True)
     even = np.empty((rows.size, m // 2 + 1), dtype=complex)
-    _even_power(f, even)
+    loops.even_power(f, even)
     acf = scipy.fft.irfft(even, m, axis=1, overwrite_x=True)
     k = np.empty(rows.size)
-    _correlations(c2, acf[:, :n_cut + 1], phi.mean() ** 2, _oscillation(n_cut, key), rows, k)
+    loops.correlations(c2, acf[:, :n_cut + 1], phi.mean() ** 2, _oscillation(n_cut, key), rows, k)
     return k
 
 
