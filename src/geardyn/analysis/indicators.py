@@ -161,15 +161,23 @@ def analyse_poincare(points, *, lle: float = float("nan"), observable: int = 0,
 
 def _sides_that_count(period: int, lle: float, settings: AnalysisSettings) -> dict | None:
     """The thresholds whose side of K decides ``agree`` under :func:`classify` (as
-    :func:`zero_one_test`'s ``below``/``above``), or None where the rule ignores K."""
-    if not np.isfinite(lle):
-        return dict(below=settings.k01_low) if period else \
-            dict(below=settings.k01_low, above=settings.k01_high)
-    if period:
-        return None if lle > settings.lle_tol else dict(below=settings.k01_low)
-    if lle > settings.lle_tol:
-        return dict(above=settings.k01_high)
-    return dict(below=settings.k01_low) if lle >= -settings.lle_tol else None
+    :func:`zero_one_test`'s ``below``/``above``), or None where the rule ignores K.
+
+    Read off :func:`classify` itself, so the rule has one home: K enters it only through
+    K < k01_low and K > k01_high, so ``agree`` is asked at a K on each side of both
+    (−2 and 3 lie outside K's range [−1, 1]; k01_low satisfies neither predicate)."""
+    rule = dict(lle_tol=settings.lle_tol, k01_low=settings.k01_low, k01_high=settings.k01_high)
+
+    def agree(k: float) -> bool:
+        return classify(period, lle, k, False, **rule).agree
+
+    between = agree(settings.k01_low)
+    sides = {}
+    if agree(-2.0) != between:
+        sides["below"] = settings.k01_low
+    if agree(3.0) != between:
+        sides["above"] = settings.k01_high
+    return sides or None
 
 
 COUPLED_STATES = ("x_sp", "x_sp_velocity", "y_s", "y_s_velocity", "y_p", "y_p_velocity")
