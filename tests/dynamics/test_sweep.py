@@ -4,9 +4,9 @@ import pytest
 
 from geardyn.analysis.periodicity import count_distinct
 from geardyn.config import load_config
+from geardyn.dynamics.chunks import chain_indices, chunk_plans, chunk_range
 from geardyn.dynamics.parameters import GearModel
-from geardyn.dynamics.sweep import (assemble, chain_indices, chunk_plans, chunk_range, run_chains,
-                                 sweep_chunk)
+from geardyn.dynamics.sweep import assemble, run_chains, sweep_chunk
 
 
 def test_chunks_tile_the_index_range():

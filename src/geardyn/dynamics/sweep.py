@@ -33,8 +33,7 @@ import xarray as xr
 
 from . import kernel
 from ..sweepable import PARAMETERS
-from .chunks import (DIRECTIONS, ChainPlan, chain_indices, chunk_plans,  # noqa: F401
-                     chunk_range, sweep_values)
+from .chunks import ChainPlan, chunk_plans, sweep_values
 from .parameters import STATE_LONG_NAMES, STATE_NAMES, GearModel
 from .simulate import Integrator
 

@@ -15,8 +15,9 @@ import numpy as np
 import xarray as xr
 
 from ..analysis.record_extension import analyse_chunk
+from ..dynamics.chunks import chunk_plans, sweep_values
 from ..dynamics.parameters import GearModel
-from ..dynamics.sweep import ChunkJob, chunk_plans, run_chunks, sweep_values
+from ..dynamics.sweep import ChunkJob, run_chunks
 from ..sweepable import PARAMETERS
 from .grid import block_range, outer_values, row_sweep
 

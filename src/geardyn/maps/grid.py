@@ -2,7 +2,7 @@
 
 A map row at outer value o is the one-parameter sweep :func:`row_sweep` (the map's
 ``inner`` sweep with ``set: {outer: o, ...}``); its chains are the sweep's
-(:func:`geardyn.dynamics.sweep.chunk_plans`), so a row equals that sweep to the bit.  Jobs
+(:func:`geardyn.dynamics.chunks.chunk_plans`), so a row equals that sweep to the bit.  Jobs
 own (outer block, inner chunk) tiles: a block's rows are integrated in one batch.
 """
 
