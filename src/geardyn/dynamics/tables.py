@@ -290,10 +290,23 @@ def _flat(phi) -> np.ndarray:
 def phase_quantities(model: GearModel, phi: np.ndarray, cache: dict | None = None) -> np.ndarray:
     """All tabulated quantities at phases ``phi`` (any shape) → shape phi.shape + (Q,)."""
     flat = _flat(phi)
-    gamma, s = friction_terms(model, flat, cache)
-    q = np.stack([stiffness(model, flat, cache), gamma, s, backlash(model, flat),
-                  error_acceleration(model, flat)], axis=-1)
+    q = np.empty((flat.size, N_QUANTITIES))
+    _fill_columns(model, flat, range(N_QUANTITIES), q, cache)
     return q.reshape(np.shape(phi) + (N_QUANTITIES,))
+
+
+def _fill_columns(model: GearModel, flat: np.ndarray, columns, out: np.ndarray,
+                  cache: dict | None = None) -> None:
+    """The quantities ``columns`` (Q_* indices) at the flat phases ``flat`` into the rows of
+    ``out`` (flat.size, Q): the one map from a table column to its function."""
+    if Q_GAMMA in columns or Q_FRICTION in columns:   # Γ and S come from one evaluation
+        out[:, Q_GAMMA], out[:, Q_FRICTION] = friction_terms(model, flat, cache)
+    if Q_STIFFNESS in columns:
+        out[:, Q_STIFFNESS] = stiffness(model, flat, cache)
+    if Q_BACKLASH in columns:
+        out[:, Q_BACKLASH] = backlash(model, flat)
+    if Q_ERROR_ACCEL in columns:
+        out[:, Q_ERROR_ACCEL] = error_acceleration(model, flat)
 
 
 # ---- friction models (docs/model.md "Friction models"; kernel: .variants) -------------
@@ -432,15 +445,7 @@ def batch_tables(models, steps_per_period: int) -> tuple[np.ndarray, np.ndarray,
             ref = m, tab
         else:
             tab = ref[1].copy()
-            flat = tab.reshape(-1, N_QUANTITIES)
-            if Q_STIFFNESS in columns:
-                flat[:, Q_STIFFNESS] = stiffness(m, phases)
-            if Q_GAMMA in columns:
-                flat[:, Q_GAMMA], flat[:, Q_FRICTION] = friction_terms(m, phases)
-            if Q_BACKLASH in columns:
-                flat[:, Q_BACKLASH] = backlash(m, phases)
-            if Q_ERROR_ACCEL in columns:
-                flat[:, Q_ERROR_ACCEL] = error_acceleration(m, phases)
+            _fill_columns(m, phases, columns, tab.reshape(-1, N_QUANTITIES))
             h = _step_lengths(dphi, m)
         hs.append(h)
         tabs.append(tab)
