@@ -34,6 +34,8 @@ COUPLED = [STATE_NAMES.index(s) for s in COUPLED_STATES]
 EXTENSION_LANES = 64
 """Values advanced by one kernel call (four 16-lane SIMD groups; a finished value's slot
 is refilled at once; bounds the records held: 64 × 10 000 × 6 doubles = 31 MB)."""
+
+
 class _Extension:
     """One value's continuation: its record so far and where the next piece starts (the
     Poincaré point ``transient`` periods before the end of the record so far).
