@@ -33,4 +33,7 @@ elif [[ $(id -u) -eq 0 ]]; then
     fi
 fi
 export PATH="$root/.venv/bin:$PATH"
+# one numba cache for every process of the suite, the Snakemake jobs in the tests'
+# repository copies included, so each kernel compiles once (geardyn/dynamics/jit.py)
+export NUMBA_CACHE_DIR="${NUMBA_CACHE_DIR:-$root/.numba-cache}"
 exec .venv/bin/python -m pytest -n 2 --dist loadscope --no-loadscope-reorder "$@"

@@ -130,3 +130,15 @@ def test_cached_kernel_code_goes_stale_with_any_kernel_source():
     for fn in (kernel.integrate_simd_block, variants._step, gear.poincare_monodromy):
         stamp = fn._cache._impl.locator.get_source_stamp()
         assert stamp[1] == jit.sources_digest()
+
+
+def test_cache_entries_of_tree_copies_share_a_folder(tmp_path):
+    # under NUMBA_CACHE_DIR (scripts/test.sh) the suite's repository copies reuse one
+    # compilation; numba alone files entries by absolute path
+    from geardyn.dynamics import jit
+
+    paths = [tmp_path / tree / "src/geardyn/dynamics/simd.py" for tree in ("a", "b")]
+    folders = {jit._UserDirLocator.get_suitable_cache_subpath(str(p)) for p in paths}
+    assert folders == {"geardyn.dynamics"}
+    other = tmp_path / "a/src/geardyn/continuation/gear.py"
+    assert jit._UserDirLocator.get_suitable_cache_subpath(str(other)) == "geardyn.continuation"

@@ -7,6 +7,12 @@ file changes: an edit of the right-hand side would leave the drivers' cached mac
 running the old one.  So the cache entries of functions in ``geardyn/dynamics`` and
 ``geardyn/continuation`` are stamped with a digest of every source file of
 ``geardyn/dynamics`` as well; any edit there recompiles them.
+
+Under ``NUMBA_CACHE_DIR`` their entries are filed by package directory
+(``geardyn.dynamics``), not by absolute path, so copies of the tree with the same sources
+(the test suite's repository copies, a second clone) compile the kernel once between them;
+the stamps (numba's hash of the file's content, and the digest) keep a copy whose sources
+differ from using them.
 """
 
 from __future__ import annotations
@@ -46,7 +52,11 @@ class _KernelStamp:
 
 
 class _UserDirLocator(_KernelStamp, caching.UserProvidedCacheLocator):
-    """NUMBA_CACHE_DIR, with the kernel stamp."""
+    """NUMBA_CACHE_DIR, with the kernel stamp, in a folder named by the package directory."""
+
+    @classmethod
+    def get_suitable_cache_subpath(cls, py_file):
+        return "geardyn." + Path(py_file).resolve().parent.name
 
 
 class _InTreeLocator(_KernelStamp, caching.InTreeCacheLocator):
