@@ -11,13 +11,17 @@ REPO = Path(__file__).resolve().parents[1]
 # pytest-xdist (scripts/test.sh: -n 2 --dist loadscope --no-loadscope-reorder). Its work
 # units are modules, except that tests/workflow/ is one unit: its tests share one session
 # copy of the repository and the Snakemake runs in it (tests/workflow/conftest.py), which a
-# second worker would make and run again.
+# second worker would make and run again.  Its modules that use none of those shared runs
+# (only runs of their own, under their own run names) are units of their own, so the
+# other worker can take them: a second worker only makes a second copy (a tar) for them.
 WORKFLOW_DIR = "tests/workflow/"
+OWN_RUNS = tuple(WORKFLOW_DIR + name for name in
+                 ("test_slurm.py", "test_model_variants.py", "test_maps_workflow.py"))
 
 
 def _work_unit(nodeid: str) -> str:
     path = nodeid.split("::")[0]
-    return WORKFLOW_DIR if path.startswith(WORKFLOW_DIR) else path
+    return WORKFLOW_DIR if path.startswith(WORKFLOW_DIR) and path not in OWN_RUNS else path
 
 
 @pytest.hookimpl(optionalhook=True)  # an xdist hook: without xdist, never called

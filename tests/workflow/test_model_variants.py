@@ -9,8 +9,12 @@ from __future__ import annotations
 
 import csv
 
+import pytest
+
 from geardyn.analysis import paper_regimes
 from geardyn.io import config_of, read_dataset
+
+pytestmark = pytest.mark.workflow
 
 
 def test_model_variants_target_writes_table_and_figure(workflow_repo, study, snakemake_run):
