@@ -39,7 +39,15 @@ def pytest_xdist_make_scheduler(config, log):
 
 def pytest_collection_modifyitems(config, items):
     """In an xdist worker, send the longest units first (units are queued in collection
-    order): tests/workflow/, then the other modules that run Snakemake, then the rest."""
+    order): tests/workflow/, then the other modules that run Snakemake, then the rest.
+    Refuse an ``OWN_RUNS`` module that uses the shared runs (all built on
+    ``reference_run``): a second worker would run them again."""
+    shared = sorted({item.nodeid.split("::")[0] for item in items
+                     if item.nodeid.split("::")[0] in OWN_RUNS
+                     and "reference_run" in item.fixturenames})
+    if shared:
+        raise pytest.UsageError(f"{', '.join(shared)} use reference_run: remove them from "
+                                "OWN_RUNS in tests/conftest.py")
     if not hasattr(config, "workerinput"):
         return
     snakemake = {_work_unit(item.nodeid) for item in items if item.get_closest_marker("workflow")}

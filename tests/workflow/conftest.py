@@ -4,7 +4,8 @@ Every run of a pytest worker happens in ONE temporary copy of the repository (tr
 plus untracked, not-ignored files of the working tree; never ``results/`` of the main
 tree), under different run names (``--config run=<name>``), so the runs share the copy
 but not their outputs (the modules that use only runs of their own may run in another
-worker's copy: ``OWN_RUNS`` in tests/conftest.py).  Runs are started lazily, at most once per session:
+worker's copy: ``OWN_RUNS`` in tests/conftest.py).  Runs are started lazily, at most once
+per session:
 
 * ``reference_run``  ``snakemake all archive --cores 2``: every product of
   ``config/test.yaml`` and its archive;
