@@ -36,4 +36,11 @@ export PATH="$root/.venv/bin:$PATH"
 # one numba cache for every process of the suite, the Snakemake jobs in the tests'
 # repository copies included, so each kernel compiles once (geardyn/dynamics/jit.py)
 export NUMBA_CACHE_DIR="${NUMBA_CACHE_DIR:-$root/.numba-cache}"
+# ... filled before the tests start, one process per part (on an empty cache ≈ 3.5 min;
+# a warm one loads in seconds): otherwise the two workers and their Snakemake jobs compile
+# the same kernels at the same time, each for itself (geardyn/precompile.py)
+for part in simd scalar; do
+    .venv/bin/geardyn compile --part "$part" >/dev/null & pids+=($!)
+done
+for pid in "${pids[@]}"; do wait "$pid"; done
 exec .venv/bin/python -m pytest -n 2 --dist loadscope --no-loadscope-reorder "$@"

@@ -13,6 +13,7 @@ import sys
 from . import __version__
 from .errors import GeardynError
 from .commands import add_command, add_config_arguments, cli_config, print_json
+from .precompile import PARTS
 
 # The stage packages whose cli.py contributes commands, in the order of the help text.
 COMMAND_PACKAGES = ("dynamics", "analysis", "stiffness", "friction", "backlash", "archive",
@@ -39,6 +40,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--keys", action="store_true",
                    help="print every config key (type, unit, default, description) as Markdown")
     p.set_defaults(func=_run_config)
+    p = add_command(sub, "compile", "compile the numba kernels into numba's cache "
+                    "(NUMBA_CACHE_DIR), so that no job compiles them")
+    p.add_argument("--part", choices=PARTS, action="append",
+                   help="only this part (repeatable; default: all); two processes with "
+                        "one part each fill the cache in about half the time")
+    p.set_defaults(func=_run_compile)
     for name in COMMAND_PACKAGES:
         importlib.import_module(f"geardyn.{name}.cli").register(sub)
     return parser
@@ -51,6 +58,15 @@ def _run_config(args) -> int:
         print(keys_markdown(), end="")
         return 0
     print_json(cli_config(args))
+    return 0
+
+
+def _run_compile(args) -> int:
+    from .precompile import compile_kernels
+
+    for part in args.part or PARTS:
+        for name in compile_kernels(part):
+            print(f"compiled or loaded: {name}")
     return 0
 
 

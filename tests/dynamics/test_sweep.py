@@ -142,3 +142,24 @@ def test_bifurcation_dataset_describes_itself_to_plain_xarray(tmp_path):
         plt.close("all")
     # CF-1.11 at every priority (compliance-checker), as for every pipeline dataset
     assert cf_compliance_failures(path, criteria="strict") == []
+
+
+def test_one_chunk_through_the_command_is_that_part_of_the_whole_sweep(tmp_path):
+    """``geardyn sweep --chunk K`` writes the values of chunk K, as the whole sweep has them
+    (a chunk after the first used to fail the whole-sweep tiling check)."""
+    import xarray as xr
+
+    from geardyn.cli import main
+
+    cfg = tmp_path / "sweep.yaml"
+    cfg.write_text("sweeps: {s: {parameter: omega, start: 0.7, stop: 1.1, points: 9, "
+                   "chunks: 2, overlap: 2, directions: [up, down]}}\n"
+                   "solver: {transient_periods: 30, recorded_periods: 12}\n")
+    for name, extra in (("whole", []), ("chunk1", ["--chunk", "1"])):
+        assert main(["sweep", "--config", str(cfg), "--sweep", "s",
+                     "--out", str(tmp_path / f"{name}.nc"), *extra]) == 0
+    i0, i1 = chunk_range(9, 2, 1)
+    with xr.open_dataset(tmp_path / "whole.nc") as whole, \
+            xr.open_dataset(tmp_path / "chunk1.nc") as part:
+        assert part.sizes["omega"] == i1 - i0
+        xr.testing.assert_identical(part.drop_attrs(), whole.isel(omega=slice(i0, i1)).drop_attrs())

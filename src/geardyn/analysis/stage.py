@@ -42,15 +42,18 @@ def run_analyse_chunk(config, inputs, outputs, *, sweep, chunk, log=None, **_):
     return {"indicators": ds}
 
 
-def run_assemble_sweep(config, inputs, outputs, *, sweep, log=None, **_):
-    """Join the chunks of one sweep and their indicators into its bifurcation dataset."""
+def run_assemble_sweep(config, inputs, outputs, *, sweep, first_value=0, log=None, **_):
+    """Join the chunks of one sweep and their indicators into its bifurcation dataset
+    (``first_value`` > 0: of the part of it from that value index on, ``geardyn sweep
+    --chunk``)."""
     from ..dynamics.simulate import solver_settings
     from ..dynamics.stage import LABELS
     from ..dynamics.sweep import assemble, by_parameter
     from .record_extension import with_indicators
 
     chunks, indicators = open_inputs(inputs, "chunks", "indicators")
-    ds = by_parameter(with_indicators(assemble(chunks), assemble(indicators)))
+    ds = by_parameter(with_indicators(assemble(chunks, first_value),
+                                      assemble(indicators, first_value)))
     ds.attrs.update({k: config["sweeps"][sweep][k] for k in LABELS})
     if log:
         log.info("assembled %d chunks, %d values; indicators agree on %.1f %%", len(chunks),

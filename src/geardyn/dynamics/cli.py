@@ -7,6 +7,7 @@ from __future__ import annotations
 from ..errors import ConfigError
 from ..commands import (cli_config, non_negative, positive, print_json, stage_command,
                         upstream_datasets)
+from .chunks import chunk_range
 from .stage import MODEL_VARIANT, SWEEP_CHUNK, TRAJECTORY
 
 UPSTREAM = ("mesh_stiffness", "friction_table")
@@ -74,7 +75,8 @@ def run_sweep(args) -> int:
                                             chunk=f"{k:03d}")["indicators"])
     ds = ASSEMBLE_SWEEP.run(ASSEMBLE_SWEEP.config(config, sweep=args.sweep),
                             {"chunks": chunks, "indicators": indicators},
-                            {"bifurcation": args.out}, sweep=args.sweep)["bifurcation"]
+                            {"bifurcation": args.out}, sweep=args.sweep,
+                            first_value=chunk_range(sweep["points"], n, ks[0])[0])["bifurcation"]
     agree = 100 * float(ds["indicators_agree"].mean())
     n_values = ds.sizes[ds.attrs["parameter"]]
     print(f"sweep {args.sweep}: {n_values} values x {ds.sizes['direction']} "

@@ -248,13 +248,14 @@ def _scale_attrs(model: GearModel) -> dict:
             "dimensionless_groups_json": json.dumps(model.groups(), sort_keys=True)}
 
 
-def assemble(chunks: Sequence[xr.Dataset]) -> xr.Dataset:
-    """Join chunk datasets of one sweep along ``value`` (checks the indices tile)."""
+def assemble(chunks: Sequence[xr.Dataset], first: int = 0) -> xr.Dataset:
+    """Join chunk datasets of one sweep along ``value``; their indices must tile
+    ``first``..``first + n - 1`` (0: the whole sweep)."""
     ds = xr.concat(list(chunks), dim="value", data_vars="minimal", coords="minimal",
                    compat="override", combine_attrs="override").sortby("value")
     idx = ds["value"].values
-    if not np.array_equal(idx, np.arange(idx.size)):
-        raise ValueError("sweep chunks do not tile the value index 0..n-1")
+    if not np.array_equal(idx, np.arange(first, first + idx.size)):
+        raise ValueError(f"sweep chunks do not tile the value index {first}..{first}+n-1")
     return ds
 
 
