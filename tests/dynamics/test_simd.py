@@ -2,6 +2,7 @@
 them) gives the scalar kernel's bits: every output, with contact loss and dead-zone
 crossings (split steps), the tangent equations, trajectory records and divergence."""
 from dataclasses import replace
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -142,3 +143,26 @@ def test_cache_entries_of_tree_copies_share_a_folder(tmp_path):
     assert folders == {"geardyn.dynamics"}
     other = tmp_path / "a/src/geardyn/continuation/gear.py"
     assert jit._UserDirLocator.get_suitable_cache_subpath(str(other)) == "geardyn.continuation"
+
+
+def test_cache_stamps_are_the_sources_not_their_file_times(tmp_path):
+    # a fresh clone (new mtimes) of the same sources finds the entries; edited ones miss
+    import os
+
+    from geardyn.dynamics import jit, simd
+
+    text = Path(simd.__file__).read_bytes()
+    same, touched, edited = (tmp_path / f"{n}.py" for n in ("same", "touched", "edited"))
+    for path, body in ((same, text), (touched, text), (edited, text + b"# edited\n")):
+        path.write_bytes(body)
+    os.utime(touched, (0, 0))
+
+    def stamp(path):
+        return jit._UserDirLocator(simd.integrate_simd_block.py_func, str(path)).get_source_stamp()
+
+    assert stamp(same) == stamp(touched)
+    assert stamp(same) != stamp(edited)
+    # the kernel's own functions: their file's content and the digest of geardyn/dynamics
+    own = simd.integrate_simd_block._cache._impl.locator.get_source_stamp()
+    assert own == (jit._content_digest(str(Path(simd.__file__).resolve())), jit.sources_digest())
+

@@ -10,8 +10,9 @@ from __future__ import annotations
 import numba as nb
 import numpy as np
 
-# as the kernel (dynamics/jit.py): no fastmath, so comparisons are exactly the definitions'
-_JIT = dict(nogil=True, cache=True, error_model="numpy")
+# as the kernel: no fastmath, so comparisons are exactly the definitions'; and the
+# kernel's cache locator (content stamps), imported before any function is decorated
+from ..dynamics.jit import _JIT
 
 
 @nb.njit(**_JIT)

@@ -9,6 +9,8 @@ from __future__ import annotations
 import numba
 import numpy as np
 
+from ..dynamics import jit  # noqa: F401  (the cache locator, before any function is decorated)
+
 
 @numba.njit(cache=True)
 def translation(phi, phase, rows, z, c2):

@@ -8,11 +8,12 @@ running the old one.  So the cache entries of functions in ``geardyn/dynamics`` 
 ``geardyn/continuation`` are stamped with a digest of every source file of
 ``geardyn/dynamics`` as well; any edit there recompiles them.
 
-Under ``NUMBA_CACHE_DIR`` their entries are filed by package directory
-(``geardyn.dynamics``), not by absolute path, so copies of the tree with the same sources
-(the test suite's repository copies, a second clone) compile the kernel once between them;
-the stamps (numba's hash of the file's content, and the digest) keep a copy whose sources
-differ from using them.
+Their stamp is content, not numba's (mtime, size) of the file: a fresh clone or a copy of
+the tree with the same sources finds the entries, one with other sources misses.  Under
+``NUMBA_CACHE_DIR`` the entries of every compiled function of ``geardyn`` are filed by
+package directory (``geardyn.dynamics``, ``geardyn.analysis``), not by absolute path, so
+every clone and copy of the tree shares one cache: ``scripts/test.sh`` keeps it in the
+user's cache directory, and a suite whose kernel sources are unchanged compiles nothing.
 """
 
 from __future__ import annotations
@@ -40,27 +41,46 @@ def sources_digest() -> str:
     return h.hexdigest()
 
 
-class _KernelStamp:
+_PACKAGE = _DYNAMICS.parent
+
+
+@functools.cache
+def _content_digest(py_file: str) -> str:
+    return hashlib.sha256(Path(py_file).read_bytes()).hexdigest()
+
+
+class _ContentStamp:
+    """Stamp: SHA-256 of the file, and for the kernel's files the digest of all of
+    ``geardyn/dynamics``; only for files of the ``geardyn`` package."""
+
+    _stamped_only = False
+
     def get_source_stamp(self):
-        return super().get_source_stamp(), sources_digest()
+        path = Path(self._py_file).resolve()
+        own = _content_digest(str(path))
+        return (own, sources_digest()) if path.parent in _STAMPED else (own,)
 
     @classmethod
     def from_function(cls, py_func, py_file):
-        if Path(py_file).resolve().parent not in _STAMPED:
+        parent = Path(py_file).resolve().parent
+        if parent not in _STAMPED and (cls._stamped_only or _PACKAGE not in parent.parents
+                                       and parent != _PACKAGE):
             return None
         return super().from_function(py_func, py_file)
 
 
-class _UserDirLocator(_KernelStamp, caching.UserProvidedCacheLocator):
-    """NUMBA_CACHE_DIR, with the kernel stamp, in a folder named by the package directory."""
+class _UserDirLocator(_ContentStamp, caching.UserProvidedCacheLocator):
+    """NUMBA_CACHE_DIR, with the content stamp, in a folder named by the package directory."""
 
     @classmethod
     def get_suitable_cache_subpath(cls, py_file):
         return "geardyn." + Path(py_file).resolve().parent.name
 
 
-class _InTreeLocator(_KernelStamp, caching.InTreeCacheLocator):
-    """``__pycache__`` next to the source, with the kernel stamp."""
+class _InTreeLocator(_ContentStamp, caching.InTreeCacheLocator):
+    """``__pycache__`` next to the source, with the content stamp (the kernel's files)."""
+
+    _stamped_only = True
 
 
 if _UserDirLocator not in caching.CacheImpl._locator_classes:

@@ -97,10 +97,14 @@ class Integrator:
             run = kernel.integrate_simd_parallel if simd else kernel.integrate_parallel
             run(y, tab, h, par, n_transient, n_record, start, self.locate, self.bound,
                 poincare, stats, status, traj, force, lle, block)
+        elif simd:  # lanes = 0 (auto) given, as the tests give widths: one specialisation
+            kernel.integrate_simd_block(y, tab, h, par, n_transient, n_record, start,
+                                        self.locate, self.bound, poincare, stats, status, traj,
+                                        force, lle, 0, n_batch, 0)
         else:
-            run = kernel.integrate_simd_block if simd else kernel.integrate_block
-            run(y, tab, h, par, n_transient, n_record, start, self.locate, self.bound,
-                poincare, stats, status, traj, force, lle, 0, n_batch)
+            kernel.integrate_block(y, tab, h, par, n_transient, n_record, start, self.locate,
+                                   self.bound, poincare, stats, status, traj, force, lle, 0,
+                                   n_batch)
         lle_out = lle if lyapunov else np.full(n_batch, np.nan)
         return BatchResult(y, poincare, stats, status, traj, force, lle_out, grid)
 
