@@ -24,6 +24,7 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 bash scripts/bootstrap.sh
 export PATH="$root/.venv/bin:$PATH"
+source scripts/numba-cache.sh   # the kernels compiled once per machine, not per clone
 # targets first: --configfile takes several values
 bash scripts/snakemake.sh "${targets[@]}" --cores "${CORES:-all}" --configfile "$config" ${options[@]+"${options[@]}"}
 snakemake --report "results/$run/report.html" --cores 1 --configfile "$config"

@@ -34,10 +34,8 @@ elif [[ $(id -u) -eq 0 ]]; then
 fi
 export PATH="$root/.venv/bin:$PATH"
 # one numba cache for every process of the suite, the Snakemake jobs in the tests'
-# repository copies included, and for every clone on this machine: entries are stamped by
-# source content, so a clone whose kernel sources are unchanged compiles nothing
-# (geardyn/dynamics/jit.py)
-export NUMBA_CACHE_DIR="${NUMBA_CACHE_DIR:-${XDG_CACHE_HOME:-$HOME/.cache}/geardyn/numba}"
+# repository copies included, and for every clone on this machine
+source scripts/numba-cache.sh
 # ... filled before the tests start, one process per part (on an empty cache ≈ 5 min;
 # a warm one loads in seconds): otherwise the two workers and their Snakemake jobs compile
 # the same kernels at the same time, each for itself (geardyn/precompile.py)
