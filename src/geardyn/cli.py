@@ -44,7 +44,7 @@ def build_parser() -> argparse.ArgumentParser:
                     "(NUMBA_CACHE_DIR), so that no job compiles them")
     p.add_argument("--part", choices=PARTS, action="append",
                    help="only this part (repeatable; default: all); two processes with "
-                        "one part each fill the cache in about half the time")
+                        "one part each fill an empty cache in ~3/4 of the time of one")
     p.set_defaults(func=_run_compile)
     for name in COMMAND_PACKAGES:
         importlib.import_module(f"geardyn.{name}.cli").register(sub)

@@ -16,9 +16,9 @@ import dataclasses
 import numpy as np
 
 PARTS = ("simd", "scalar")
-"""``simd``: the SIMD lane drivers (≈ 200 CPU-s from an empty cache, beside the other part);
+"""``simd``: the SIMD lane drivers (≈ 220 CPU-s from an empty cache, beside the other part);
 ``scalar``: the scalar time loops of eq. (37) and of the friction-model variants, the
-continuation map and the analysis loops (≈ 190 CPU-s)."""
+continuation map and the analysis loops (≈ 240 CPU-s)."""
 
 
 def _model():
