@@ -22,20 +22,20 @@ continuation map and the analysis loops (≈ 240 CPU-s)."""
 
 
 def _model():
-    """A small eq. (37) model of the schema defaults, with no upstream dataset."""
+    """A small eq. (37) model of the schema defaults, with no upstream dataset, and its
+    ``solver`` section on a coarse grid (the grid size is not part of any cache key)."""
     from .config import load_config
     from .dynamics.parameters import GearModel
 
     config = load_config(overrides=["dynamics.mesh_stiffness.source=rectangular",
                                     "dynamics.load_sharing=linear", "friction.model=coulomb"])
-    return GearModel.from_config(config), config["solver"]
+    return GearModel.from_config(config), {**config["solver"], "steps_per_period": 32}
 
 
 def _integrate(models, solver, *, simd, threads):
     from .dynamics.simulate import Integrator
 
-    integrator = Integrator({**solver, "steps_per_period": 32, "batch_threads": threads},
-                            simd=simd)
+    integrator = Integrator({**solver, "batch_threads": threads}, simd=simd)
     initial = np.zeros((len(models), 10))
     integrator.run(models, initial, 1, 1, record_trajectory=True, lyapunov=True)
 
@@ -60,7 +60,7 @@ def compile_kernels(part: str) -> list[str]:
     done += ["variants.integrate_block", "variants.integrate_parallel"]
     from .continuation.gear import GearPoincareMap
 
-    GearPoincareMap(model, "omega", {**solver, "steps_per_period": 32})(np.zeros(6), model.omega)
+    GearPoincareMap(model, "omega", solver)(np.zeros(6), model.omega)
     done.append("continuation.gear.poincare_monodromy")
     from .analysis.indicators import analyse_poincare
 

@@ -12,8 +12,8 @@ Their stamp is content, not numba's (mtime, size) of the file: a fresh clone or 
 the tree with the same sources finds the entries, one with other sources misses.  Under
 ``NUMBA_CACHE_DIR`` the entries of every compiled function of ``geardyn`` are filed by
 package directory (``geardyn.dynamics``, ``geardyn.analysis``), not by absolute path, so
-every clone and copy of the tree shares one cache: ``scripts/test.sh`` keeps it in the
-user's cache directory, and a suite whose kernel sources are unchanged compiles nothing.
+every clone and copy of the tree shares one cache: ``scripts/numba-cache.sh`` keeps it in
+the user's cache directory, so a clone whose kernel sources are unchanged compiles nothing.
 """
 
 from __future__ import annotations
@@ -51,9 +51,11 @@ def _content_digest(py_file: str) -> str:
 
 class _ContentStamp:
     """Stamp: SHA-256 of the file, and for the kernel's files the digest of all of
-    ``geardyn/dynamics``; only for files of the ``geardyn`` package."""
+    ``geardyn/dynamics``; for the files of the ``geardyn`` package (``_serves``)."""
 
-    _stamped_only = False
+    @staticmethod
+    def _serves(folder: Path) -> bool:
+        return folder == _PACKAGE or _PACKAGE in folder.parents
 
     def get_source_stamp(self):
         path = Path(self._py_file).resolve()
@@ -62,9 +64,7 @@ class _ContentStamp:
 
     @classmethod
     def from_function(cls, py_func, py_file):
-        parent = Path(py_file).resolve().parent
-        if parent not in _STAMPED and (cls._stamped_only or _PACKAGE not in parent.parents
-                                       and parent != _PACKAGE):
+        if not cls._serves(Path(py_file).resolve().parent):
             return None
         return super().from_function(py_func, py_file)
 
@@ -78,9 +78,12 @@ class _UserDirLocator(_ContentStamp, caching.UserProvidedCacheLocator):
 
 
 class _InTreeLocator(_ContentStamp, caching.InTreeCacheLocator):
-    """``__pycache__`` next to the source, with the content stamp (the kernel's files)."""
+    """``__pycache__`` next to the source, with the content stamp (the kernel's files
+    only; the others keep numba's own locator)."""
 
-    _stamped_only = True
+    @staticmethod
+    def _serves(folder: Path) -> bool:
+        return folder in _STAMPED
 
 
 if _UserDirLocator not in caching.CacheImpl._locator_classes:

@@ -97,14 +97,12 @@ class Integrator:
             run = kernel.integrate_simd_parallel if simd else kernel.integrate_parallel
             run(y, tab, h, par, n_transient, n_record, start, self.locate, self.bound,
                 poincare, stats, status, traj, force, lle, block)
-        elif simd:  # lanes = 0 (auto) given, as the tests give widths: one specialisation
-            kernel.integrate_simd_block(y, tab, h, par, n_transient, n_record, start,
-                                        self.locate, self.bound, poincare, stats, status, traj,
-                                        force, lle, 0, n_batch, 0)
         else:
-            kernel.integrate_block(y, tab, h, par, n_transient, n_record, start, self.locate,
-                                   self.bound, poincare, stats, status, traj, force, lle, 0,
-                                   n_batch)
+            run = kernel.integrate_simd_block if simd else kernel.integrate_block
+            # lanes = 0 (auto) given, as the tests give widths: one specialisation for both
+            lanes = (0,) if simd else ()
+            run(y, tab, h, par, n_transient, n_record, start, self.locate, self.bound,
+                poincare, stats, status, traj, force, lle, 0, n_batch, *lanes)
         lle_out = lle if lyapunov else np.full(n_batch, np.nan)
         return BatchResult(y, poincare, stats, status, traj, force, lle_out, grid)
 
