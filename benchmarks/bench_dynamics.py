@@ -238,6 +238,7 @@ def main():
     if args.before and not args.variants:
         periods = 20 if args.quick else 200
         res = {"date": time.strftime("%Y-%m-%d %H:%M"), "load_average": os.getloadavg(),
+               "before_src": args.before,
                "before_after": before_after(args.before, periods, args.rounds),
                "load_average_end": os.getloadavg()}
         _print_before_after(res["before_after"])
@@ -251,6 +252,7 @@ def main():
         for name, ns in res["friction_models"].items():
             print(f"{name:34s} " + "  ".join(f"{k} {v:6.1f}" for k, v in ns.items()))
         if args.before:
+            res["before_src"] = args.before
             res["before_after"] = before_after(args.before, periods, args.rounds)
             _print_before_after(res["before_after"])
         res["load_average_end"] = os.getloadavg()

@@ -21,7 +21,8 @@ Snakemake's ``benchmark:`` files sample a job's CPU once a second for its first 
 every 30 s after that, so they miss up to that much of every job's last interval.  The
 exact split is taken at process exit instead: a ``sitecustomize`` hook (on ``PYTHONPATH``
 of the run only) appends each Python process's own CPU (user + sys, its waited children
-included) and its rule to a file; Snakemake's own process is the row ``snakemake``.
+included), its rule and whether it loaded numba to a file; Snakemake's own process is the
+row ``snakemake``.
 
 With ``--seed RUN_DIR`` (e.g. ``results/paper`` of a finished run) the intermediate,
 sweep and dataset files of that run are copied in first, so only the tail runs: tables,
@@ -114,7 +115,8 @@ def _geardyn_bench_cpu():
         name = os.path.basename(sys.argv[0] or "python")
         rule = "snakemake" if name == "snakemake" else f"python {name}"
     with open(os.environ["GEARDYN_BENCH_CPU"], "a") as fh:
-        fh.write(json.dumps({"rule": rule, "cpu_s": cpu}) + "\\n")
+        fh.write(json.dumps({"rule": rule, "cpu_s": cpu,
+                             "numba": "numba" in sys.modules}) + "\\n")
 
 
 if os.environ.get("GEARDYN_BENCH_CPU"):
@@ -131,13 +133,15 @@ def _env(tree: Path, hook: Path | None = None) -> dict[str, str]:
 
 
 def _exact(records: Path) -> dict[str, dict]:
-    """Per rule: processes and CPU s, from the exit hook's records."""
+    """Per rule: processes, CPU s and the processes that loaded numba (~1 s of start-up
+    each), from the exit hook's records."""
     out: dict[str, dict] = {}
     for line in records.read_text().splitlines() if records.is_file() else []:
         r = json.loads(line)
-        row = out.setdefault(r["rule"], {"jobs": 0, "cpu_s": 0.0})
+        row = out.setdefault(r["rule"], {"jobs": 0, "cpu_s": 0.0, "numba": 0})
         row["jobs"] += 1
         row["cpu_s"] += r["cpu_s"]
+        row["numba"] += int(r.get("numba", False))
     return out
 
 
@@ -189,18 +193,20 @@ def run_study(tree: Path, config: Path, cores: int, targets: list[str],
         exact = _exact(hook / "cpu.jsonl")
     cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
     for rule, row in split.items():
-        row["exact_cpu_s"] = exact.pop(rule, {}).get("cpu_s", float("nan"))
+        hooked = exact.pop(rule, {})
+        row["exact_cpu_s"] = hooked.get("cpu_s", float("nan"))
+        row["numba"] = hooked.get("numba", 0)
     for rule, row in exact.items():   # Snakemake itself, rules without a benchmark file
-        split[rule] = {"jobs": row["jobs"], "cpu_s": float("nan"),
+        split[rule] = {"jobs": row["jobs"], "cpu_s": float("nan"), "numba": row["numba"],
                        "exact_cpu_s": row["cpu_s"], "wall_s": float("nan")}
     measured = sum(r["cpu_s"] for r in split.values() if r["cpu_s"] == r["cpu_s"])
     split["other (CPU minus benchmark files)"] = {
         "jobs": 0, "cpu_s": max(0.0, cpu - measured), "wall_s": float("nan"),
-        "exact_cpu_s": float("nan")}
+        "exact_cpu_s": float("nan"), "numba": 0}
     hooked = sum(r["exact_cpu_s"] for r in split.values() if r["exact_cpu_s"] == r["exact_cpu_s"])
     split["unhooked (shells, interpreter teardown)"] = {
         "jobs": 0, "cpu_s": float("nan"), "wall_s": float("nan"),
-        "exact_cpu_s": cpu - hooked}
+        "exact_cpu_s": cpu - hooked, "numba": 0}
     return {"wall_s": wall, "cpu_s": cpu, "split": split}
 
 
@@ -226,17 +232,20 @@ def main() -> int:
           f"(load average at the end {load:.1f})")
     for label, r in results.items():
         print(f"\n{label}: wall {r['wall_s']:.1f} s, CPU {r['cpu_s']:.1f} s")
-        print(f"  {'rule':44s} {'jobs':>5s} {'CPU s':>8s} {'bench s':>8s} {'wall s':>8s}")
+        print(f"  {'rule':44s} {'jobs':>5s} {'numba':>5s} {'CPU s':>8s} {'bench s':>8s} "
+              f"{'wall s':>8s}")
         for rule, s in sorted(r["split"].items(), key=lambda kv: -max(
                 (v for v in (kv[1]["exact_cpu_s"], kv[1]["cpu_s"]) if v == v), default=0.0)):
-            print(f"  {rule:44s} {s['jobs']:5d} {s['exact_cpu_s']:8.1f} {s['cpu_s']:8.1f} "
-                  f"{s['wall_s']:8.1f}")
+            print(f"  {rule:44s} {s['jobs']:5d} {s['numba']:5d} {s['exact_cpu_s']:8.1f} "
+                  f"{s['cpu_s']:8.1f} {s['wall_s']:8.1f}")
             rows.append({"tree": label, "rule": rule, **s})
         rows.append({"tree": label, "rule": "TOTAL", "jobs": sum(
             s["jobs"] for s in r["split"].values()), "cpu_s": r["cpu_s"],
-            "exact_cpu_s": r["cpu_s"], "wall_s": r["wall_s"]})
+            "exact_cpu_s": r["cpu_s"], "wall_s": r["wall_s"],
+            "numba": sum(s["numba"] for s in r["split"].values())})
     append_results("bench_study", rows, [("tree", "tree", "s"), ("rule", "rule", "s"),
                                          ("jobs", "jobs", "d"),
+                                         ("numba", "jobs loading numba", "d"),
                                          ("exact_cpu_s", "CPU at exit (s)", ".1f"),
                                          ("cpu_s", "CPU, benchmark file (s)", ".1f"),
                                          ("wall_s", "wall (s)", ".1f")],

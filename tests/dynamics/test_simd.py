@@ -157,11 +157,20 @@ def test_cache_stamps_are_the_sources_not_their_file_times(tmp_path):
         path.write_bytes(body)
     os.utime(touched, (0, 0))
 
+    def locator(path):
+        return jit._UserDirLocator(simd.integrate_simd_block.py_func, str(path))
+
     def stamp(path):
-        return jit._UserDirLocator(simd.integrate_simd_block.py_func, str(path)).get_source_stamp()
+        return locator(path).get_source_stamp()
 
     assert stamp(same) == stamp(touched)
     assert stamp(same) != stamp(edited)
+    # ... and their entries' file names: another version of the sources never overwrites
+    # this one's index (numba keeps one stamp per index and drops the others' entries)
+    names = {p: locator(p).get_disambiguator() for p in (same, touched, edited)}
+    assert names[same] == names[touched] != names[edited]
+    line = str(simd.integrate_simd_block.py_func.__code__.co_firstlineno)
+    assert names[same].startswith(line + "-")
     # the kernel's own functions: their file's content and the digest of geardyn/dynamics
     own = simd.integrate_simd_block._cache._impl.locator.get_source_stamp()
     assert own == (jit._content_digest(str(Path(simd.__file__).resolve())), jit.sources_digest())

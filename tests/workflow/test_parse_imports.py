@@ -30,3 +30,32 @@ def test_the_parse_imports_no_kernel_or_dataset_library():
     out = subprocess.run([sys.executable, "-c", PARSE], capture_output=True, text=True,
                          check=True, env=env).stdout.strip()
     assert out == "", f"imported at parse time: {out}"
+
+
+# what the jobs that integrate nothing import: assembly of sweeps and maps, tables,
+# figures, the archive (their run functions import these modules, no others of geardyn)
+NON_INTEGRATING_JOBS = """
+import sys
+from geardyn.analysis.stage import run_assemble_sweep, run_regimes
+from geardyn.continuation.stage import run_bifurcation_points
+from geardyn.maps.stage import run_assemble_map
+from geardyn.dynamics.stage import LABELS, solver_settings
+from geardyn.dynamics.sweep import assemble, by_parameter
+from geardyn.analysis.record_extension import with_indicators
+import geardyn.analysis.tables, geardyn.continuation.tables, geardyn.maps.assemble
+import geardyn.archive.bundle, geardyn.plotting.bifurcation, geardyn.plotting.panels
+import geardyn.plotting.maps
+solver_settings({"solver": {"steps_per_period": 256}})
+print("numba" if "numba" in sys.modules else "")
+"""
+
+
+def test_jobs_that_integrate_nothing_load_no_numba():
+    """Assembling, tabulating, plotting and archiving never load the compiler (~1 CPU-s of
+    each such job's start-up; benchmarks/RESULTS.md, "Job path")."""
+    src = str(Path(geardyn.__file__).resolve().parents[1])
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join(
+        filter(None, [src, os.environ.get("PYTHONPATH")]))}
+    out = subprocess.run([sys.executable, "-c", NON_INTEGRATING_JOBS], capture_output=True,
+                         text=True, check=True, env=env).stdout.strip()
+    assert out == "", "a job that integrates nothing imports numba"

@@ -27,7 +27,6 @@ import numpy as np
 import xarray as xr
 
 from ..dynamics.parameters import STATE_NAMES, GearModel
-from ..dynamics.simulate import Integrator
 from .indicators import COUPLED_STATES, AnalysisSettings, analyse_poincare, indicator_dataset
 
 COUPLED = [STATE_NAMES.index(s) for s in COUPLED_STATES]
@@ -88,6 +87,8 @@ def analyse_values(models: Sequence[GearModel], final_states, poincare, lle, sta
     queue = deque(b for b in range(n_batch) if not inds[b].agree and not inds[b].diverged)
     if not lengths or not queue:
         return inds, used
+    from ..dynamics.simulate import Integrator   # here: with_indicators needs no numba
+
     integ = Integrator(dict(solver))
     lyapunov = bool(solver.get("lyapunov", True))
     pieces = np.diff((0,) + lengths)

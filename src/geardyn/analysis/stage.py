@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from typing import Mapping
 
-from ..dynamics.stage import model_inputs, sweep_config
+from ..dynamics.stage import model_inputs, solver_settings, sweep_config
 from ..stage import Output, Stage, open_inputs, write_output
 
 
@@ -28,7 +28,6 @@ def assembly_config(config: Mapping, sweep: str) -> dict:
 
 def run_analyse_chunk(config, inputs, outputs, *, sweep, chunk, log=None, **_):
     """Indicators of one integrated chunk, extending records where they disagree."""
-    from ..dynamics.simulate import solver_settings
     from .record_extension import analyse_chunk
 
     stiffness, friction, data = open_inputs(inputs, "mesh_stiffness", "friction_table", "chunk")
@@ -46,7 +45,6 @@ def run_assemble_sweep(config, inputs, outputs, *, sweep, first_value=0, log=Non
     """Join the chunks of one sweep and their indicators into its bifurcation dataset
     (``first_value`` > 0: of the part of it from that value index on, ``geardyn sweep
     --chunk``)."""
-    from ..dynamics.simulate import solver_settings
     from ..dynamics.stage import LABELS
     from ..dynamics.sweep import assemble, by_parameter
     from .record_extension import with_indicators

@@ -3,13 +3,12 @@ bifurcation points beside the brute-force boundaries (docs/continuation.md)."""
 
 from __future__ import annotations
 
-from ..dynamics.stage import SWEEP_CHUNK, model_inputs, sweep_config
+from ..dynamics.stage import SWEEP_CHUNK, model_inputs, solver_settings, sweep_config
 from ..stage import Output, Stage, open_inputs, write_output
 
 
 def run_continuation(config, inputs, outputs, *, sweep, max_period=2, log=None, **_):
     """Continue the periodic orbits of ``sweep`` (docs/continuation.md)."""
-    from ..dynamics.simulate import solver_settings
     from .sweep import SETTINGS, continue_sweep
 
     stiffness, friction = open_inputs(inputs, "mesh_stiffness", "friction_table")

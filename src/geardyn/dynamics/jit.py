@@ -14,6 +14,8 @@ the tree with the same sources finds the entries, one with other sources misses.
 package directory (``geardyn.dynamics``, ``geardyn.analysis``), not by absolute path, so
 every clone and copy of the tree shares one cache: ``scripts/numba-cache.sh`` keeps it in
 the user's cache directory, so a clone whose kernel sources are unchanged compiles nothing.
+Each version of the sources has entries of its own (the stamp is part of their file names),
+so switching between versions recompiles each only once (~5 MB of entries per version).
 """
 
 from __future__ import annotations
@@ -61,6 +63,13 @@ class _ContentStamp:
         path = Path(self._py_file).resolve()
         own = _content_digest(str(path))
         return (own, sources_digest()) if path.parent in _STAMPED else (own,)
+
+    def get_disambiguator(self):
+        # the stamp in the entry's file names: numba keeps one stamp per index file and
+        # drops the entries of any other on its next save, so two versions of the sources
+        # (a branch, a --before tree) would evict each other's compilations
+        stamp = hashlib.sha256("\0".join(self.get_source_stamp()).encode()).hexdigest()
+        return f"{super().get_disambiguator()}-{stamp[:16]}"
 
     @classmethod
     def from_function(cls, py_func, py_file):

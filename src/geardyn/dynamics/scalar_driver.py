@@ -22,14 +22,9 @@ from numba.core import types
 from numba.extending import overload
 
 from .crossing import _step
+from .outputs import (N_STATS, S_F_INT, S_F_MAX, S_F_MIN, S_T_BACK, S_T_SEP, S_T_TOTAL,
+                      S_X_MAX, S_X_MIN, S_X_SQ, STATUS_BOUND, STATUS_NONFINITE, STATUS_OK)
 from .rhs import _JIT, _force, _node, _params
-
-# statistics columns
-(S_X_MIN, S_X_MAX, S_X_SQ, S_F_MIN, S_F_MAX, S_F_INT, S_T_SEP, S_T_BACK, S_T_TOTAL) = range(9)
-N_STATS = 9
-# status codes (CF flag_values of the datasets)
-STATUS_OK, STATUS_NONFINITE, STATUS_BOUND = 0, 1, 2
-STATUS_MEANINGS = "ok diverged_non_finite diverged_bound_exceeded"
 
 
 def kernel_model(name, module, params, tangent0, step, normalised):

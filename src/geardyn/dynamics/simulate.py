@@ -114,8 +114,3 @@ def _solver_default(key: str):
 
     return next(leaf["default"] for leaf in schema_leaves() if leaf["key"] == f"solver.{key}")
 
-
-def solver_settings(config: Mapping) -> dict:
-    """The solver provenance of an integration dataset: the method and ``solver``."""
-    return {"method": "fixed-step classical RK4 on a mesh-synchronous grid with dead-zone "
-                      "crossing location (geardyn.dynamics.kernel)", **config["solver"]}

@@ -18,6 +18,12 @@ LABELS = ("figure", "panel")
 """Keys of a sweep or case that place it in a figure; they never change its data."""
 
 
+def solver_settings(config: Mapping) -> dict:
+    """The solver provenance of an integration dataset: the method and ``solver``."""
+    return {"method": "fixed-step classical RK4 on a mesh-synchronous grid with dead-zone "
+                      "crossing location (geardyn.dynamics.kernel)", **config["solver"]}
+
+
 def unlabelled(entry: Mapping) -> dict:
     """A sweep or case without its figure labels."""
     return {k: v for k, v in entry.items() if k not in LABELS}
@@ -50,7 +56,6 @@ def run_sweep_chunk(config, inputs, outputs, *, sweep, chunk, chunks=None, log=N
     """Integrate chunk ``chunk`` (of ``chunks``, default the sweep's) of ``sweep``."""
     import numpy as np
 
-    from .simulate import solver_settings
     from .sweep import sweep_chunk
 
     stiffness, friction = open_inputs(inputs, "mesh_stiffness", "friction_table")
@@ -68,7 +73,6 @@ def run_sweep_chunk(config, inputs, outputs, *, sweep, chunk, chunks=None, log=N
 
 def run_trajectory(config, inputs, outputs, *, case, log=None, **_):
     """Integrate one case from the static equilibrium and keep its time history."""
-    from .simulate import solver_settings
     from .sweep import point, trajectory_dataset
 
     stiffness, friction = open_inputs(inputs, "mesh_stiffness", "friction_table")
@@ -120,7 +124,6 @@ def variant_study_config(config: Mapping, variant: str) -> dict:
 def run_model_variant(config, inputs, outputs, *, variant, log=None, **_):
     """The study sweeps of one variant, integrated and labelled, one dataset per sweep
     (``outputs['variant_sweep']``: their paths in the order of ``model_variants.sweeps``)."""
-    from .simulate import solver_settings
     from .variant_study import study_sweep, variant_config
 
     study = variant_config(config, variant)

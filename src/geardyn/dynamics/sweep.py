@@ -31,11 +31,10 @@ from typing import Mapping, NamedTuple, Sequence
 import numpy as np
 import xarray as xr
 
-from . import kernel
+from . import outputs
 from ..sweepable import PARAMETERS
 from .chunks import ChainPlan, chunk_plans, sweep_values
 from .parameters import STATE_LONG_NAMES, STATE_NAMES, GearModel
-from .simulate import Integrator
 
 log = logging.getLogger(__name__)
 
@@ -62,6 +61,8 @@ def run_chains(base: GearModel | Sequence[GearModel], parameter: str,
     bases = [base] * len(chains) if isinstance(base, GearModel) else list(base)
     if len(bases) != len(chains):
         raise ValueError(f"{len(bases)} base models for {len(chains)} chains")
+    from .simulate import Integrator   # here: assembling datasets needs no numba
+
     integ = Integrator(dict(solver), simd=simd)
     n_t, n_r = int(solver["transient_periods"]), int(solver["recorded_periods"])
     length = max(len(c) for c in chains)
@@ -95,7 +96,7 @@ def run_chains(base: GearModel | Sequence[GearModel], parameter: str,
                      length, parameter, ", ".join(f"{c[step]:.6g}" for c in padded), elapsed,
                      eta)
         for c in range(len(chains)):
-            if res.status[c] != kernel.STATUS_OK:  # restart the chain after divergence
+            if res.status[c] != outputs.STATUS_OK:  # restart the chain after divergence
                 state[c] = models[c].static_equilibrium()
             if step >= pad[c]:
                 out[c].append((res.poincare[c], res.stats[c], int(res.status[c]),
@@ -105,18 +106,18 @@ def run_chains(base: GearModel | Sequence[GearModel], parameter: str,
 
 def _summaries(stats: np.ndarray) -> dict[str, np.ndarray]:
     s = stats
-    t = s[..., kernel.S_T_TOTAL]
-    mean_f = s[..., kernel.S_F_INT] / t
+    t = s[..., outputs.S_T_TOTAL]
+    mean_f = s[..., outputs.S_F_INT] / t
     return {
-        "x_sp_min": s[..., kernel.S_X_MIN],
-        "x_sp_max": s[..., kernel.S_X_MAX],
-        "x_sp_rms": np.sqrt(s[..., kernel.S_X_SQ] / t),
-        "mesh_force_min": s[..., kernel.S_F_MIN],
-        "mesh_force_max": s[..., kernel.S_F_MAX],
+        "x_sp_min": s[..., outputs.S_X_MIN],
+        "x_sp_max": s[..., outputs.S_X_MAX],
+        "x_sp_rms": np.sqrt(s[..., outputs.S_X_SQ] / t),
+        "mesh_force_min": s[..., outputs.S_F_MIN],
+        "mesh_force_max": s[..., outputs.S_F_MAX],
         "mesh_force_mean": mean_f,
-        "dynamic_factor": s[..., kernel.S_F_MAX] / mean_f,
-        "separation_fraction": s[..., kernel.S_T_SEP] / t,
-        "back_contact_fraction": s[..., kernel.S_T_BACK] / t,
+        "dynamic_factor": s[..., outputs.S_F_MAX] / mean_f,
+        "separation_fraction": s[..., outputs.S_T_SEP] / t,
+        "back_contact_fraction": s[..., outputs.S_T_BACK] / t,
     }
 
 
@@ -181,7 +182,7 @@ def chunk_dataset(base: GearModel, sweep: Mapping, name: str, owned: tuple[int, 
     i0, i1 = owned
     n_dir, n_own, n_rec = len(directions), i1 - i0, results[0][0][0].shape[0]
     poincare = np.full((n_dir, n_own, n_rec, 10), np.nan)
-    stats = np.full((n_dir, n_own, kernel.N_STATS), np.nan)
+    stats = np.full((n_dir, n_own, outputs.N_STATS), np.nan)
     status = np.zeros((n_dir, n_own), dtype=np.int8)
     lle = np.full((n_dir, n_own), np.nan)
     final = np.full((n_dir, n_own, 10), np.nan)
@@ -229,7 +230,7 @@ def _sweep_dataset(base, sweep, name, values, index, directions, poincare, stats
     ds["status"] = (("direction", "value"), status,
                     {"long_name": "integration status", "units": "1",
                      "flag_values": np.array([0, 1, 2], dtype=np.int8),
-                     "flag_meanings": kernel.STATUS_MEANINGS})
+                     "flag_meanings": outputs.STATUS_MEANINGS})
     if param == "omega":
         ds["pinion_speed"] = ("value", [base.pinion_speed_rpm(v) for v in values],
                               {"long_name": "pinion speed corresponding to Omega",
@@ -273,6 +274,8 @@ def point(config: Mapping, scalars: Mapping[str, float] | None = None, mesh_stif
     """Integrate one parameter point from the static equilibrium; returns (model, result)."""
     model = GearModel.from_config(config, mesh_stiffness, friction_table).with_scalars(
         scalars or {})
+    from .simulate import Integrator
+
     solver = config["solver"]
     integ = Integrator(solver)
     res = integ.run([model], model.static_equilibrium()[None], solver["transient_periods"],
@@ -326,7 +329,7 @@ def trajectory_dataset(model: GearModel, res, case: str, samples_per_period: int
     ds["status"] = ((), np.int8(res.status[0]),
                     {"long_name": "integration status", "units": "1",
                      "flag_values": np.array([0, 1, 2], dtype=np.int8),
-                     "flag_meanings": kernel.STATUS_MEANINGS})
+                     "flag_meanings": outputs.STATUS_MEANINGS})
     ds.attrs.update({"case": case, "omega": model.omega,
                      "parameter_label": parameter_label(model), **_scale_attrs(model),
                      "samples_per_period": samples_per_period})

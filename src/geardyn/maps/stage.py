@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from typing import Mapping
 
-from ..dynamics.stage import model_inputs
+from ..dynamics.stage import model_inputs, solver_settings
 from ..stage import Output, Stage, open_inputs, write_output
 
 
@@ -22,7 +22,6 @@ def run_map_tile(config, inputs, outputs, *, map, block, chunk, log=None, **_):
     """Integrate and label tile (``block``, ``chunk``) of map ``map``."""
     import numpy as np
 
-    from ..dynamics.simulate import solver_settings
     from .compute import map_tile
 
     stiffness, friction = open_inputs(inputs, "mesh_stiffness", "friction_table")
@@ -43,7 +42,6 @@ def run_map_tile(config, inputs, outputs, *, map, block, chunk, log=None, **_):
 
 def run_assemble_map(config, inputs, outputs, *, map, log=None, **_):
     """Join the tiles of one map into its dataset."""
-    from ..dynamics.simulate import solver_settings
     from .assemble import assemble_map
 
     (tiles,) = open_inputs(inputs, "tiles")
