@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import functools
 from dataclasses import dataclass
-from typing import Mapping, Sequence
+from typing import Sequence
 
 import numpy as np
 
@@ -113,4 +113,3 @@ def _solver_default(key: str):
     from ..config import schema_leaves
 
     return next(leaf["default"] for leaf in schema_leaves() if leaf["key"] == f"solver.{key}")
-
