@@ -174,4 +174,3 @@ def test_cache_stamps_are_the_sources_not_their_file_times(tmp_path):
     # the kernel's own functions: their file's content and the digest of geardyn/dynamics
     own = simd.integrate_simd_block._cache._impl.locator.get_source_stamp()
     assert own == (jit._content_digest(str(Path(simd.__file__).resolve())), jit.sources_digest())
-

@@ -23,12 +23,17 @@ print(" ".join(m for m in ("numba", "xarray", "scipy", "matplotlib") if m in sys
 """
 
 
-def test_the_parse_imports_no_kernel_or_dataset_library():
-    src = str(Path(geardyn.__file__).resolve().parents[1])   # the geardyn under test
+def _printed(script: str) -> str:
+    """What ``script`` prints in a fresh interpreter importing the geardyn under test."""
+    src = str(Path(geardyn.__file__).resolve().parents[1])
     env = {**os.environ, "PYTHONPATH": os.pathsep.join(
         filter(None, [src, os.environ.get("PYTHONPATH")]))}
-    out = subprocess.run([sys.executable, "-c", PARSE], capture_output=True, text=True,
-                         check=True, env=env).stdout.strip()
+    return subprocess.run([sys.executable, "-c", script], capture_output=True, text=True,
+                          check=True, env=env).stdout.strip()
+
+
+def test_the_parse_imports_no_kernel_or_dataset_library():
+    out = _printed(PARSE)
     assert out == "", f"imported at parse time: {out}"
 
 
@@ -53,9 +58,4 @@ print("numba" if "numba" in sys.modules else "")
 def test_jobs_that_integrate_nothing_load_no_numba():
     """Assembling, tabulating, plotting and archiving never load the compiler (~1 CPU-s of
     each such job's start-up; benchmarks/RESULTS.md, "Job path")."""
-    src = str(Path(geardyn.__file__).resolve().parents[1])
-    env = {**os.environ, "PYTHONPATH": os.pathsep.join(
-        filter(None, [src, os.environ.get("PYTHONPATH")]))}
-    out = subprocess.run([sys.executable, "-c", NON_INTEGRATING_JOBS], capture_output=True,
-                         text=True, check=True, env=env).stdout.strip()
-    assert out == "", "a job that integrates nothing imports numba"
+    assert _printed(NON_INTEGRATING_JOBS) == "", "a job that integrates nothing imports numba"
