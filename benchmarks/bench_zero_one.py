@@ -14,7 +14,9 @@ Prints a table and appends it to benchmarks/results/zero_one.{json,md}.
 from __future__ import annotations
 
 import argparse
+import importlib
 import importlib.util
+import sys
 import time
 from pathlib import Path
 
@@ -71,6 +73,18 @@ def measure(module, tree: str, rounds: int, reference=None) -> list[dict]:
     return rows
 
 
+def _before_module(src: Path):
+    """``geardyn.analysis.zero_one`` of the tree ``src``, imported as package
+    ``geardyn_before`` (its relative imports, e.g. the compiled loops, from that tree)."""
+    pkg = src / "geardyn"
+    spec = importlib.util.spec_from_file_location("geardyn_before", pkg / "__init__.py",
+                                                  submodule_search_locations=[str(pkg)])
+    module = importlib.util.module_from_spec(spec)
+    sys.modules["geardyn_before"] = module
+    spec.loader.exec_module(module)
+    return importlib.import_module("geardyn_before.analysis.zero_one")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--before", help="src directory of another tree (its zero_one.py)")
@@ -79,10 +93,7 @@ def main() -> None:
     rows = []
     old = None
     if args.before:
-        path = Path(args.before) / "geardyn" / "analysis" / "zero_one.py"
-        spec = importlib.util.spec_from_file_location("zero_one_before", path)
-        old = importlib.util.module_from_spec(spec)
-        spec.loader.exec_module(old)
+        old = _before_module(Path(args.before))
         rows += measure(old, "before", args.rounds)
     rows += measure(zero_one, "this", args.rounds, reference=old)
     append_results("zero_one", rows, COLUMNS, "0-1 test per call, CPU",

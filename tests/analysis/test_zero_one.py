@@ -80,6 +80,38 @@ def test_k_statistics_equal_the_direct_definition_and_do_not_depend_on_the_batch
         assert np.array_equal(k_statistics(phi, c, rows=rows), k[rows])
 
 
+def _long_double_k(phi, c, n_cut):
+    """K_c by the definitions, every sum in long double (the reference of the next test)."""
+    x = phi.astype(np.longdouble)
+    j = np.arange(1, phi.size + 1, dtype=np.longdouble)
+    lags = np.arange(1, n_cut + 1, dtype=np.longdouble)
+    out = []
+    for cc in c.astype(np.longdouble):
+        zr, zi = np.cumsum(x * np.cos(j * cc)), np.cumsum(x * np.sin(j * cc))
+        d = np.array([np.mean((zr[n:] - zr[:-n]) ** 2 + (zi[n:] - zi[:-n]) ** 2)
+                      for n in range(1, n_cut + 1)])
+        d -= x.mean() ** 2 * (1 - np.cos(lags * cc)) / (1 - np.cos(cc))
+        dd, xx = d - d.mean(), lags - lags.mean()
+        out.append(float((dd * xx).sum() / np.sqrt((dd * dd).sum() * (xx * xx).sum())))
+    return np.array(out)
+
+
+@pytest.mark.parametrize("mean,n", [(0.0, 2000), (50.0, 2000), (0.0, 10000)])
+def test_k_statistics_are_exact_to_round_off_on_long_and_mean_dominated_records(mean, n):
+    # Quasi-periodic records (K_c ≈ 0, D_c bounded: the cancellation-prone case), plain and
+    # on a mean 500x their amplitude (D_c = M_c − μ² (1 − cos nc)/(1 − cos c) removes
+    # almost all of M_c): K_c within 1e-11 of the long-double definition (measured: 1e-12
+    # at N = 10 000, 2e-13 with the mean; a transform of the uncentred translation
+    # variables errs by 1e-10 with the mean, and np.exp(1j j c) phases by 2e-11 at 10 000)
+    from geardyn.analysis.zero_one import k_statistics
+
+    j = np.arange(n)
+    phi = mean + 0.1 * (np.cos(j * np.sqrt(2.0)) + 0.5 * np.sin(j * (np.sqrt(5.0) - 1.0)))
+    c = frequencies(100, 0)[::25]
+    np.testing.assert_allclose(k_statistics(phi, c), _long_double_k(phi, c, n // 10),
+                               rtol=0, atol=1e-11)
+
+
 def test_median_bounds_hold_whatever_the_unknown_values():
     from geardyn.analysis.zero_one import median_bounds
 

@@ -67,21 +67,21 @@ def _prefix_table(name: str, n: int, c_bytes: bytes, make) -> np.ndarray:
 
 
 def _phase_factors(n: int, c_bytes: bytes) -> np.ndarray:
-    """e^{i j c}, j = 1 … n, per row c: the same for every series of one length (cached;
-    the exponentials are a third of the test's cost on long records)."""
-    return _prefix_table("phase", n, c_bytes, lambda j, c: np.exp(1j * j * c))
-
-
-def _oscillation(n_cut: int, c_bytes: bytes) -> np.ndarray:
-    """(1 − cos n c)/(1 − cos c), n = 1 … n_cut, per row c (GM09 eq. (2.5) without (Eφ)²)."""
-    return _prefix_table("oscillation", n_cut, c_bytes,
-                         lambda lags, c: (1.0 - np.cos(lags[None, :] * c)) / (1.0 - np.cos(c)))
+    """e^{i j c}, j = 1 … n, per row c, to ~1 ulp (the D_c sums of
+    :func:`k_statistics` need the phases of the whole record consistent): c = c_hi + c_lo
+    with c_hi on a 2^-24 grid, so j c_hi is exact for j < 2^26 and cos/sin reduce it exactly,
+    and j c_lo is tiny (np.exp(1j j c) itself errs by ε j c: 2·10⁻¹² rad at j = 10⁴).
+    The same for every series of one length (cached)."""
+    def make(j, c):
+        c_hi = np.round(c * 2.0 ** 24) / 2.0 ** 24
+        return np.exp(1j * (j * c_hi)) * np.exp(1j * (j * (c - c_hi)))
+    if n >= 1 << 26:
+        raise ValueError(f"the 0-1 test takes records of < 2^26 points; got {n}")
+    return _prefix_table("phase", n, c_bytes, make)
 
 
 def _fft_size(m: int) -> int:
-    """Smallest 2^k or 3·2^k ≥ m.  (2^a·3^b lengths are up to 1.4× faster at N = 2000 …
-    8000 but move K by up to 4·10⁻¹¹ on quasi-periodic records: benchmarks/RESULTS.md,
-    "0–1 test".)"""
+    """Smallest 2^k or 3·2^k ≥ m (the transform length of the autocorrelation)."""
     two = 1 << max(0, (m - 1).bit_length())
     three = 3 << max(0, (-(-m // 3) - 1).bit_length())
     return min(two, three)
@@ -93,10 +93,11 @@ def k_statistics(series, c: np.ndarray, n_cut: int | None = None,
     defaults to N // 10.  Each K_c depends on its own c only, to the bit (not on the
     other rows computed with it: tests/analysis/test_zero_one.py).
 
-    The cross term of M_c(n) is the autocorrelation of z, by FFT: zero padded to
-    m ≥ N + n_cut so lags ≤ n_cut do not wrap, O(N log N) per frequency instead of
-    O(N n_cut); the inverse is the half-length real transform of the power's even part
-    (the power is real).
+    M_c(n) is a quadratic form in φ whose kernel depends on the lag only, so D_c(n) follows
+    from the autocorrelation of the centred series (one real transform for all c, zero
+    padded to ≥ N + n_cut so lags < n_cut do not wrap) and, per c, one pass over the
+    record and O(n_cut) sums (:func:`.zero_one_loops.k_from_autocorrelation`, where the
+    algebra is), instead of a transform of each c's translation variables.
     """
     import scipy.fft
 
@@ -111,16 +112,14 @@ def k_statistics(series, c: np.ndarray, n_cut: int | None = None,
                          "(the 0-1 test needs N >= 30)")
     key = np.ascontiguousarray(c, dtype=float).tobytes()
     rows = np.arange(len(c)) if rows is None else np.asarray(rows, dtype=np.int64)
-    m = _fft_size(n + n_cut + 1)
-    z = np.empty((rows.size, m), dtype=complex)       # padded here: no copy in the FFT
-    c2 = np.empty((rows.size, n + 1))
-    loops.translation(phi, _phase_factors(n, key), rows, z, c2)
-    f = scipy.fft.fft(z, axis=1, overwrite_x=True)
-    even = np.empty((rows.size, m // 2 + 1), dtype=complex)
-    loops.even_power(f, even)
-    acf = scipy.fft.irfft(even, m, axis=1, overwrite_x=True)
+    mean = float(phi.mean())
+    x = phi - mean
+    m = _fft_size(n + n_cut)
+    f = scipy.fft.rfft(x, m)
+    acf = scipy.fft.irfft(f.real * f.real + f.imag * f.imag, m)[:n_cut]
     k = np.empty(rows.size)
-    loops.correlations(c2, acf[:, :n_cut + 1], phi.mean() ** 2, _oscillation(n_cut, key), rows, k)
+    loops.k_from_autocorrelation(x, mean, np.ascontiguousarray(acf), _phase_factors(n, key),
+                                 rows, k)
     return k
 
 

@@ -1,7 +1,8 @@
-"""Compiled loops of :func:`geardyn.analysis.zero_one.k_statistics` (numba, cached, one
-thread): the translation variables with the cumulative |z|², the even part of the power
-spectrum, and M_c, D_c and K_c from them (GM09 eqs. (2.1)–(3.1)).  Kept apart so that
-importing :mod:`.zero_one` loads no numba (the Snakefile's parse imports it).
+"""Compiled loop of :func:`geardyn.analysis.zero_one.k_statistics` (numba, cached, one
+thread): the modified displacement D_c(n) of each frequency from the series'
+autocorrelation and a few sums over the record, and K_c from it (GM09 eqs. (2.1)–(3.1)).
+Kept apart so that importing :mod:`.zero_one` loads no numba (the Snakefile's parse
+imports it).
 """
 
 from __future__ import annotations
@@ -13,54 +14,100 @@ from ..dynamics import jit  # noqa: F401  (the cache locator, before any functio
 
 
 @numba.njit(cache=True)
-def translation(phi, phase, rows, z, c2):
-    """z[r, :N] = p_c + i q_c = Σ_{j' ≤ j} φ(j') e^{i j' c}, c of table row ``rows[r]``
-    (GM09 eq. (2.1)), the same sequential sums, to the bit, as np.cumsum; zeros after N
-    (the FFT's padding); c2[r, j] = Σ_{j' < j} |z_j'|²."""
-    n = phi.size
-    for r in range(rows.size):
-        re, im, s = 0.0, 0.0, 0.0
-        c2[r, 0] = 0.0
-        for j in range(n):
-            w = phase[rows[r], j]
-            re += phi[j] * w.real
-            im += phi[j] * w.imag
-            z[r, j] = complex(re, im)
-            s += re * re + im * im
-            c2[r, j + 1] = s
-        z[r, n:] = 0.0
+def k_from_autocorrelation(x, mean, acf, phase, rows, k):
+    """K_c of each row: c of table row ``rows[r]`` (``phase[row, j − 1]`` = e^{i j c}).
 
+    ``x`` = φ − Eφ (the centred series, N points), ``mean`` = Eφ, ``acf[d]`` =
+    Σ_a x(a) x(a + d) for d < n_cut = ``acf.size``.  With z(j) = Σ_{a≤j} x(a) e^{iac},
+    the window sums Δ_j(n) = z(j + n) − z(j), j = 0 … N − n − 1, give GM09's
+    M_c(n) = μ² (1 − cos nc)/(1 − cos c) + ⟨|Δ_j|²⟩ + 2μ ⟨Re E_j Δ̄_j⟩ (φ = μ + x, E_j the
+    window sum of e^{ikc}), so D_c(n) = ⟨|Δ_j|²⟩ + 2μ ⟨Re E_j Δ̄_j⟩ exactly, and:
 
-@numba.njit(cache=True)
-def even_power(f, even):
-    """Even part of the power |f|² (rows of the FFT of z): Re ifft(|f|²) = irfft(even),
-    stored complex (imaginary part 0) because scipy's irfft copies a real input to complex."""
-    m = f.shape[1]
-    for r in range(f.shape[0]):
-        even[r, 0] = complex(f[r, 0].real * f[r, 0].real + f[r, 0].imag * f[r, 0].imag, 0.0)
-        for i in range(1, even.shape[1]):
-            a, b = f[r, i], f[r, m - i]
-            even[r, i] = complex((a.real * a.real + a.imag * a.imag
-                                  + (b.real * b.real + b.imag * b.imag)) * 0.5, 0.0)
+    * Σ_j |Δ_j|² = Σ_{d<n} w_d cos(dc) Σ_a x(a) x(a+d) min(a, n−d, N−d−a) (w_0 = 1, else 2:
+      the windows holding both points) = T(n) − Σ_{b<n} (n−b) g(b) − Σ_{b<n−1} (n−1−b) h(b):
+      T(n) = Σ_{d<n} (n−d) w_d cos(dc) acf(d), less the deficits of the first and last n
+      points, g(b) = x(b) (2 Re e^{ibc} z̄(b) − x(b)), h the same on the reversed series;
+    * Σ_j E_j Δ̄_j = K_n [e^{−inc} (P(N) − P(n)) − P(N − n)], K_n = Σ_{k=1}^{n} e^{ikc},
+      P(m) = Σ_{j<m} e^{ijc} z̄(j).
 
-
-@numba.njit(cache=True)
-def correlations(c2, acf, mean_sq, osc, rows, k):
-    """K_c of each row from the cumulative sums c2 of |z|² and the autocorrelation of z
-    (``acf[:, n]`` = Σ_j Re z_{j+n} z̄_j): M_c(n), D_c(n), corr(ξ, D_c) (GM09 (2.2)–(3.1))."""
-    n, n_cut = c2.shape[1] - 1, acf.shape[1] - 1
+    So a row costs one pass over the record (z and P(N)) and O(n_cut), instead of a
+    transform of the padded record (the centred sums also keep D_c free of the
+    cancellation of μ² terms when |μ| ≫ std φ).  Each row depends on its own c only."""
+    n, n_cut = x.size, acf.size
+    g = np.empty(n_cut)
+    h = np.empty(n_cut)
+    y_head = np.empty((n_cut, 2))
+    y_tail = np.empty((n_cut, 2))
     d = np.empty(n_cut)
     xi_mean = 0.5 * (n_cut + 1)
     xi2 = 0.0
     for lag in range(1, n_cut + 1):
         xi2 += (lag - xi_mean) ** 2
-    for r in range(c2.shape[0]):
+    for r in range(rows.size):
+        row = rows[r]
+        # the record's pass: z(j), Y(j) = e^{ijc} z̄(j), P(N); g and Y at both ends
+        zr, zi = x[0], 0.0
+        pr, pi = zr, 0.0
+        g[0] = x[0] * (2.0 * zr - x[0])
+        y_head[0, 0], y_head[0, 1] = zr, 0.0
+        if n - 1 < n_cut:
+            y_tail[n - 1, 0], y_tail[n - 1, 1] = zr, 0.0
+        for j in range(1, n):
+            e = phase[row, j - 1]
+            er, ei = e.real, e.imag
+            zr += x[j] * er
+            zi += x[j] * ei
+            yr = er * zr + ei * zi
+            yi = ei * zr - er * zi
+            pr += yr
+            pi += yi
+            if j < n_cut:
+                g[j] = x[j] * (2.0 * yr - x[j])
+                y_head[j, 0], y_head[j, 1] = yr, yi
+            if j >= n - n_cut:
+                y_tail[n - 1 - j, 0], y_tail[n - 1 - j, 1] = yr, yi
+        # the reversed series' first n_cut points
+        wr, wi = x[n - 1], 0.0
+        h[0] = x[n - 1] * x[n - 1]
+        for a in range(1, n_cut):
+            e = phase[row, a - 1]
+            er, ei = e.real, e.imag
+            xa = x[n - 1 - a]
+            wr += xa * er
+            wi += xa * ei
+            h[a] = xa * (2.0 * (er * wr + ei * wi) - xa)
+        # T(n) = Σ_{d<n} (n − d) t_d and the deficits as running sums of running sums
+        # (T(n) = T(n−1) + C₀(n)): no n C₀ − C₁ cancellation on bounded (regular) motion
+        c0 = g0 = h0 = t_n = lo = up = 0.0
+        kr = ki = 0.0
+        hr = hi = 0.0          # P(n)
+        sr = si = 0.0          # P(N) − P(N − n)
         d_sum = 0.0
         for lag in range(1, n_cut + 1):
-            # Σ_{j<N−n}|z_j|² + Σ_{j≥n}|z_j|² − 2 Σ_j Re z_{j+n} z̄_j, over the N − n pairs
-            msd = (c2[r, n - lag] + (c2[r, n] - c2[r, lag]) - 2.0 * acf[r, lag]) / (n - lag)
-            d[lag - 1] = msd - mean_sq * osc[rows[r], lag - 1]
-            d_sum += d[lag - 1]
+            q = lag - 1
+            cq = 1.0 if q == 0 else phase[row, q - 1].real
+            c0 += (1.0 if q == 0 else 2.0) * cq * acf[q]
+            t_n += c0
+            g0 += g[q]
+            lo += g0
+            if q >= 1:
+                h0 += h[q - 1]
+                up += h0
+            hr += y_head[q, 0]
+            hi += y_head[q, 1]
+            sr += y_tail[q, 0]
+            si += y_tail[q, 1]
+            e = phase[row, q]                       # e^{i n c}
+            kr += e.real
+            ki += e.imag
+            msd = t_n - lo - up
+            # u = e^{−inc} (P(N) − P(n)) − P(N) + (P(N) − P(N − n))
+            ar, ai = pr - hr, pi - hi
+            ur = e.real * ar + e.imag * ai - pr + sr
+            ui = e.real * ai - e.imag * ar - pi + si
+            cross = kr * ur - ki * ui
+            d[q] = (msd + 2.0 * mean * cross) / (n - lag)
+            d_sum += d[q]
         d_mean = d_sum / n_cut
         num, dd2 = 0.0, 0.0
         for lag in range(1, n_cut + 1):
