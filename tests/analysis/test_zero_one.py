@@ -72,8 +72,12 @@ def test_k_statistics_equal_the_direct_definition_and_do_not_depend_on_the_batch
     for phi in (rng.standard_normal(500), np.sin(0.7 * np.arange(500)) + 0.3,
                 logistic_orbit(3.7, 0.3, 500)):
         k = k_statistics(phi, c)
-        # FFT autocorrelation and cumulative sums against O(N n_cut) sums: round-off
+        # autocorrelation and edge sums against the O(N n_cut) sums: round-off, also for
+        # lags past N/2, where the windows' first and last deficits overlap
         np.testing.assert_allclose(k, _direct_k(phi, c, 50), rtol=0, atol=1e-10)
+        for n_cut in (250, 499):
+            np.testing.assert_allclose(k_statistics(phi, c, n_cut), _direct_k(phi, c, n_cut),
+                                       rtol=0, atol=1e-10)
         # each K_c to the bit whatever other rows share its transforms (the early exit
         # and a later full test compute them in different batches)
         rows = np.array([17, 2, 9])

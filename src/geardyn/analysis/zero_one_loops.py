@@ -23,10 +23,11 @@ def k_from_autocorrelation(x, mean, acf, phase, rows, k):
     M_c(n) = μ² (1 − cos nc)/(1 − cos c) + ⟨|Δ_j|²⟩ + 2μ ⟨Re E_j Δ̄_j⟩ (φ = μ + x, E_j the
     window sum of e^{ikc}), so D_c(n) = ⟨|Δ_j|²⟩ + 2μ ⟨Re E_j Δ̄_j⟩ exactly, and:
 
-    * Σ_j |Δ_j|² = Σ_{d<n} w_d cos(dc) Σ_a x(a) x(a+d) min(a, n−d, N−d−a) (w_0 = 1, else 2:
-      the windows holding both points) = T(n) − Σ_{b<n} (n−b) g(b) − Σ_{b<n−1} (n−1−b) h(b):
-      T(n) = Σ_{d<n} (n−d) w_d cos(dc) acf(d), less the deficits of the first and last n
-      points, g(b) = x(b) (2 Re e^{ibc} z̄(b) − x(b)), h the same on the reversed series;
+    * Σ_j |Δ_j|² = Σ_{d<n} w_d cos(dc) Σ_a x(a) x(a+d) [(n−d) − (n−d−a)⁺ − (a−N+n)⁺]
+      (w_0 = 1, else 2; the bracket counts the windows holding both points, for any
+      n < N) = T(n) − Σ_{b<n} (n−b) g(b) − Σ_{b<n−1} (n−1−b) h(b), with T(n) =
+      Σ_{d<n} (n−d) w_d cos(dc) acf(d) and the deficits of the first and last points from
+      g(b) = x(b) (2 Re e^{ibc} z̄(b) − x(b)), h the same on the reversed series;
     * Σ_j E_j Δ̄_j = K_n [e^{−inc} (P(N) − P(n)) − P(N − n)], K_n = Σ_{k=1}^{n} e^{ikc},
       P(m) = Σ_{j<m} e^{ijc} z̄(j).
 
