@@ -18,7 +18,11 @@ Measures, in one run on this machine:
      over the default alignment;
   6. ``--before SRC [--rounds N]``: the default model's kernel (batch 1 scalar, batch 64
      SIMD on 1 and 2 threads) of another source tree (e.g. the starting commit) and of
-     this one, alternating in subprocesses of the same run (alone or after ``--variants``).
+     this one, alternating in subprocesses of the same run (alone or after ``--variants``);
+  7. ``--crossings``: what dead-zone crossing location costs (64 trajectories in 16 lanes,
+     location on and off, plain and with the tangent, three Ω ranges) and how the split
+     steps split (the scalar split replayed on recorded trajectories: how many split
+     steps per period, and how many of them split a second time).
 """
 from __future__ import annotations
 
@@ -61,6 +65,78 @@ def kernel_ns_per_step(model, batch, periods, threads=1, lyapunov=False, simd=Fa
                             lyapunov=lyapunov)
     dt = best(run, repeat=3) if not cpu else min(_cpu_seconds(run) for _ in range(3))
     return dt / (periods * 256 * batch) * 1e9
+
+
+def _attractor_ns(model, omegas, locate, lyapunov, batch=64, periods=40):
+    """Process CPU ns per step per trajectory of :func:`kernel_ns_per_step`'s SIMD case,
+    with ``locate_crossings`` = ``locate``, started from the state after 50 periods."""
+    integ = Integrator({"steps_per_period": 256, "locate_crossings": locate,
+                        "divergence_bound": 1e5, "batch_threads": 1}, simd=True)
+    models = [model.with_scalar("omega", w) for w in np.linspace(*omegas, batch)]
+    prep = integ.prepare(models)
+    y0 = np.array([m.static_equilibrium() for m in models])
+    y1 = integ.run(models, y0, 50, 1, prepared=prep).state
+    run = lambda: integ.run(models, y1, periods // 2, periods // 2, prepared=prep,  # noqa: E731
+                            lyapunov=lyapunov)
+    return min(_cpu_seconds(run) for _ in range(3)) / (periods * 256 * batch) * 1e9
+
+
+def split_statistics(model, omegas, batch=4, periods=10):
+    """Split steps per period and trajectory, and the fraction that split more than once:
+    the scalar kernel's crossing test and split loop (:mod:`geardyn.dynamics.crossing`)
+    replayed step by step on recorded trajectories."""
+    from geardyn.dynamics import crossing as cr
+    from geardyn.dynamics.rhs import _node, _quad, _rk4
+
+    integ = Integrator({"steps_per_period": 256, "locate_crossings": True,
+                        "divergence_bound": 1e5}, simd=False)
+    models = [model.with_scalar("omega", w) for w in np.linspace(*omegas, batch)]
+    prep = integ.prepare(models)
+    _, tab, h, par = prep
+    y0 = np.array([m.static_equilibrium() for m in models])
+    state = integ.run(models, y0, 100, 1, prepared=prep).state
+    traj = integ.run(models, state, 0, periods, prepared=prep, record_trajectory=True).trajectory
+    splits, repeated = 0, 0
+    for b in range(batch):
+        p = tuple(par[b])
+        for s in range(traj.shape[1] - 1):
+            i = s % h.shape[1]
+            y = tuple(traj[b, s])
+            q0, qm, q1 = _node(tab, i, 0, b), _node(tab, i, 1, b), _node(tab, i, 2, b)
+            yn = _rk4(y, h[b, i], q0, qm, q1, p)
+            theta = (cr._first_crossing(y, yn, q0, q1, h[b, i], p)
+                     if cr._regions_changed(y, yn, q0[3], q1[3], p) else -1.0)
+            if theta <= 0.0:
+                continue
+            s0, pieces = 0.0, 0
+            for _ in range(cr._MAX_SPLITS):        # as crossing._split_step
+                pieces += 1
+                s1 = s0 + theta * (1.0 - s0)
+                y = _rk4(y, (s1 - s0) * h[b, i], _quad(tab, i, b, s0),
+                         _quad(tab, i, b, 0.5 * (s0 + s1)), _quad(tab, i, b, s1), p)
+                s0, rem = s1, (1.0 - s1) * h[b, i]
+                qa, qe = _quad(tab, i, b, s0), _node(tab, i, 2, b)
+                yt = _rk4(y, rem, qa, _quad(tab, i, b, 0.5 * (s0 + 1.0)), qe, p)
+                theta = cr._first_crossing(y, yt, qa, qe, rem, p)
+                if theta < 0.0:
+                    break
+            splits += 1
+            repeated += pieces > 1
+    return splits / (batch * periods), repeated / max(splits, 1)
+
+
+def crossing_costs(model):
+    """Item 7: rows of :func:`_attractor_ns` and :func:`split_statistics` per Ω range."""
+    out = {}
+    for omegas in ((2.2, 2.5), (0.8, 1.0), (1.4, 1.6)):
+        row = {f"{'on' if loc else 'off'}{' + tangent' if tan else ''}":
+               _attractor_ns(model, omegas, loc, tan) for loc in (True, False) for tan in (False, True)}
+        row["split_steps_per_period"], row["split_again"] = split_statistics(model, omegas)
+        out[f"omega {omegas[0]}-{omegas[1]}"] = row
+        print(f"Ω {omegas[0]}–{omegas[1]}: " + "  ".join(
+            f"{k} {v:.1f}" if "split" not in k else f"{k} {v:.2f}" for k, v in row.items()),
+            flush=True)
+    return out
 
 
 def _cpu_seconds(fn):
@@ -222,7 +298,15 @@ def main():
     ap.add_argument("--alignment", action="store_true",
                     help="only the Lyapunov alignment study and its saving (item 5)")
     ap.add_argument("--points", type=int, default=1000, help="values per sweep of --alignment")
+    ap.add_argument("--crossings", action="store_true",
+                    help="only the cost of crossing location and the split statistics (item 7)")
     args = ap.parse_args()
+    if args.crossings:
+        res = {"date": time.strftime("%Y-%m-%d %H:%M"), "load_average": os.getloadavg(),
+               "crossings": crossing_costs(GearModel.from_config(load_config())),
+               "load_average_end": os.getloadavg()}
+        _append(res)
+        return
     if args.alignment:
         model = GearModel.from_config(load_config())
         res = {"date": time.strftime("%Y-%m-%d %H:%M"), "load_average": os.getloadavg(),
