@@ -97,7 +97,7 @@ def k_statistics(series, c: np.ndarray, n_cut: int | None = None,
     from the autocorrelation of the centred series (one real transform for all c, zero
     padded to ≥ N + n_cut so lags < n_cut do not wrap) and, per c, one pass over the
     record and O(n_cut) sums (:func:`.zero_one_loops.k_from_autocorrelation`, where the
-    algebra is), instead of a transform of each c's translation variables.
+    algebra is).
     """
     import scipy.fft
 

@@ -28,12 +28,12 @@ def k_from_autocorrelation(x, mean, acf, phase, rows, k):
       n < N) = T(n) − Σ_{b<n} (n−b) g(b) − Σ_{b<n−1} (n−1−b) h(b), with T(n) =
       Σ_{d<n} (n−d) w_d cos(dc) acf(d) and the deficits of the first and last points from
       g(b) = x(b) (2 Re e^{ibc} z̄(b) − x(b)), h the same on the reversed series;
-    * Σ_j E_j Δ̄_j = K_n [e^{−inc} (P(N) − P(n)) − P(N − n)], K_n = Σ_{k=1}^{n} e^{ikc},
+    * Σ_j E_j Δ̄_j = B_n [e^{−inc} (P(N) − P(n)) − P(N − n)], B_n = Σ_{k=1}^{n} e^{ikc},
       P(m) = Σ_{j<m} e^{ijc} z̄(j).
 
-    So a row costs one pass over the record (z and P(N)) and O(n_cut), instead of a
-    transform of the padded record (the centred sums also keep D_c free of the
-    cancellation of μ² terms when |μ| ≫ std φ).  Each row depends on its own c only."""
+    So a row costs one pass over the record (z and P(N)) and O(n_cut) sums; the centred
+    sums keep D_c free of the cancellation of μ² terms when |μ| ≫ std φ.  Each row
+    depends on its own c only."""
     n, n_cut = x.size, acf.size
     g = np.empty(n_cut)
     h = np.empty(n_cut)
@@ -51,8 +51,6 @@ def k_from_autocorrelation(x, mean, acf, phase, rows, k):
         pr, pi = zr, 0.0
         g[0] = x[0] * (2.0 * zr - x[0])
         y_head[0, 0], y_head[0, 1] = zr, 0.0
-        if n - 1 < n_cut:
-            y_tail[n - 1, 0], y_tail[n - 1, 1] = zr, 0.0
         for j in range(1, n):
             e = phase[row, j - 1]
             er, ei = e.real, e.imag
@@ -77,10 +75,10 @@ def k_from_autocorrelation(x, mean, acf, phase, rows, k):
             wr += xa * er
             wi += xa * ei
             h[a] = xa * (2.0 * (er * wr + ei * wi) - xa)
-        # T(n) = Σ_{d<n} (n − d) t_d and the deficits as running sums of running sums
-        # (T(n) = T(n−1) + C₀(n)): no n C₀ − C₁ cancellation on bounded (regular) motion
+        # T(n) and the deficits as running sums of running sums (T(n) = T(n−1) + C₀(n),
+        # C₀(n) = Σ_{d<n} w_d cos(dc) acf(d)): no large terms cancel on bounded motion
         c0 = g0 = h0 = t_n = lo = up = 0.0
-        kr = ki = 0.0
+        br = bi = 0.0          # B_n
         hr = hi = 0.0          # P(n)
         sr = si = 0.0          # P(N) − P(N − n)
         d_sum = 0.0
@@ -99,14 +97,14 @@ def k_from_autocorrelation(x, mean, acf, phase, rows, k):
             sr += y_tail[q, 0]
             si += y_tail[q, 1]
             e = phase[row, q]                       # e^{i n c}
-            kr += e.real
-            ki += e.imag
+            br += e.real
+            bi += e.imag
             msd = t_n - lo - up
             # u = e^{−inc} (P(N) − P(n)) − P(N) + (P(N) − P(N − n))
             ar, ai = pr - hr, pi - hi
             ur = e.real * ar + e.imag * ai - pr + sr
             ui = e.real * ai - e.imag * ar - pi + si
-            cross = kr * ur - ki * ui
+            cross = br * ur - bi * ui
             d[q] = (msd + 2.0 * mean * cross) / (n - lag)
             d_sum += d[q]
         d_mean = d_sum / n_cut
