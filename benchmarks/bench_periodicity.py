@@ -20,7 +20,6 @@ from __future__ import annotations
 
 import argparse
 import glob
-import importlib.util
 import time
 from pathlib import Path
 
@@ -33,22 +32,13 @@ from geardyn.dynamics.parameters import GearModel
 from geardyn.dynamics.simulate import Integrator
 from geardyn.io import read_dataset
 
-from harness import append_results  # noqa: E402
+from harness import append_results, module_of_tree  # noqa: E402
 
 FUNCTIONS = ("detect_period", "count_distinct", "band_period", "attractor_size")
 COLUMNS = [("records", "records", "s"), ("n", "n", "d"), ("points", "points", "d"),
            ("mismatches", "mismatches", "d"), ("path_before", "path before µs", ".1f"),
            ("path_after", "path after µs", ".1f")] + [
     (f"{f}_{w}", f"{f} {w} µs", ".1f") for f in FUNCTIONS for w in ("before", "after")]
-
-
-def load_before(tree: Path):
-    """The other tree's periodicity module, loaded from its file (it imports no geardyn)."""
-    path = tree / "src" / "geardyn" / "analysis" / "periodicity.py"
-    spec = importlib.util.spec_from_file_location("periodicity_before", path)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
 
 
 def indicator_path(mod, x):
@@ -125,7 +115,7 @@ def main() -> None:
     ap.add_argument("--sample", type=int, default=6, help="long records per chunk file")
     ap.add_argument("--periods", type=int, default=10000, help="length of the long records")
     args = ap.parse_args()
-    before = load_before(args.before)
+    before = module_of_tree(args.before / "src", "analysis.periodicity")
     stored = []
     for f in sorted(glob.glob(str(args.run / "sweeps" / "*" / "chunk*.nc"))):
         pts = read_dataset(f)["poincare"].transpose("direction", "value", "period",

@@ -14,9 +14,6 @@ Prints a table and appends it to benchmarks/results/zero_one.{json,md}.
 from __future__ import annotations
 
 import argparse
-import importlib
-import importlib.util
-import sys
 import time
 from pathlib import Path
 
@@ -25,7 +22,7 @@ import numpy as np
 from geardyn.analysis import zero_one
 from geardyn.analysis.reference_systems import logistic_orbit
 
-from harness import append_results  # noqa: E402
+from harness import append_results, module_of_tree  # noqa: E402
 
 COLUMNS = [("series", "series", "s"), ("n", "N", "d"), ("tree", "tree", "s"),
            ("k_statistics_ms", "k_statistics ms", ".2f"), ("test_ms", "zero_one_test ms", ".2f"),
@@ -73,18 +70,6 @@ def measure(module, tree: str, rounds: int, reference=None) -> list[dict]:
     return rows
 
 
-def _before_module(src: Path):
-    """``geardyn.analysis.zero_one`` of the tree ``src``, imported as package
-    ``geardyn_before`` (its relative imports, e.g. the compiled loops, from that tree)."""
-    pkg = src / "geardyn"
-    spec = importlib.util.spec_from_file_location("geardyn_before", pkg / "__init__.py",
-                                                  submodule_search_locations=[str(pkg)])
-    module = importlib.util.module_from_spec(spec)
-    sys.modules["geardyn_before"] = module
-    spec.loader.exec_module(module)
-    return importlib.import_module("geardyn_before.analysis.zero_one")
-
-
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--before", help="src directory of another tree (its zero_one.py)")
@@ -93,7 +78,7 @@ def main() -> None:
     rows = []
     old = None
     if args.before:
-        old = _before_module(Path(args.before))
+        old = module_of_tree(Path(args.before), "analysis.zero_one")
         rows += measure(old, "before", args.rounds)
     rows += measure(zero_one, "this", args.rounds, reference=old)
     append_results("zero_one", rows, COLUMNS, "0-1 test per call, CPU",

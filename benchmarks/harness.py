@@ -1,4 +1,5 @@
-"""Shared plumbing of the benchmark scripts: best-of-N timing and appending results.
+"""Shared plumbing of the benchmark scripts: best-of-N timing, appending results and
+importing a module of another tree (the ``--before`` comparisons).
 
 Every script prints its own table and appends one JSON object per run to
 ``results/<name>.json`` (one per line) and a Markdown table to ``results/<name>.md``;
@@ -7,8 +8,11 @@ benchmarks/RESULTS.md summarises them.
 
 from __future__ import annotations
 
+import importlib
+import importlib.util
 import json
 import platform
+import sys
 import time
 from datetime import datetime, timezone
 from pathlib import Path
@@ -26,6 +30,20 @@ def timed(fn: Callable, repeat: int) -> tuple[float, object]:
         out = fn()
         best = min(best, time.perf_counter() - t0)
     return best, out
+
+
+def module_of_tree(src: Path, name: str):
+    """Module ``geardyn.<name>`` of another tree's sources ``src`` (its ``src/``), imported
+    as package ``geardyn_before`` beside this tree's ``geardyn``: its relative imports (e.g.
+    the compiled loops a module imports on first use) come from that tree too."""
+    pkg = Path(src) / "geardyn"
+    if "geardyn_before" not in sys.modules:
+        spec = importlib.util.spec_from_file_location(
+            "geardyn_before", pkg / "__init__.py", submodule_search_locations=[str(pkg)])
+        module = importlib.util.module_from_spec(spec)
+        sys.modules["geardyn_before"] = module
+        spec.loader.exec_module(module)
+    return importlib.import_module(f"geardyn_before.{name}")
 
 
 def best(fn: Callable, repeat: int) -> float:
