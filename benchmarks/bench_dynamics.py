@@ -51,34 +51,23 @@ OUT = Path(__file__).resolve().parent / "results" / "dynamics.json"
 
 
 def kernel_ns_per_step(model, batch, periods, threads=1, lyapunov=False, simd=False,
-                       cpu=False):
+                       cpu=False, omegas=(2.2, 2.5), locate=True, settle=0):
     """Best of 3: wall ns (with ``cpu``: process CPU ns, all threads summed) per RK4 step
-    per trajectory."""
-    solver = {"steps_per_period": 256, "locate_crossings": True, "divergence_bound": 1e5,
+    per trajectory, Ω spread over ``omegas``, ``locate_crossings`` = ``locate``, from the
+    static equilibrium or (``settle`` > 0) from the state after ``settle`` periods."""
+    solver = {"steps_per_period": 256, "locate_crossings": locate, "divergence_bound": 1e5,
               "batch_threads": threads}
     integ = Integrator(solver, simd=simd)
-    models = [model.with_scalar("omega", w) for w in np.linspace(2.2, 2.5, batch)]
+    models = [model.with_scalar("omega", w) for w in np.linspace(*omegas, batch)]
     prep = integ.prepare(models)
     y0 = np.array([m.static_equilibrium() for m in models])
-    integ.run(models, y0, 1, 1, prepared=prep, lyapunov=lyapunov)  # compile / warm
+    warm = integ.run(models, y0, max(settle, 1), 1, prepared=prep, lyapunov=lyapunov)
+    if settle:
+        y0 = warm.state
     run = lambda: integ.run(models, y0, periods // 2, periods // 2, prepared=prep,  # noqa: E731
                             lyapunov=lyapunov)
     dt = best(run, repeat=3) if not cpu else min(_cpu_seconds(run) for _ in range(3))
     return dt / (periods * 256 * batch) * 1e9
-
-
-def _attractor_ns(model, omegas, locate, lyapunov, batch=64, periods=40):
-    """Process CPU ns per step per trajectory of :func:`kernel_ns_per_step`'s SIMD case,
-    with ``locate_crossings`` = ``locate``, started from the state after 50 periods."""
-    integ = Integrator({"steps_per_period": 256, "locate_crossings": locate,
-                        "divergence_bound": 1e5, "batch_threads": 1}, simd=True)
-    models = [model.with_scalar("omega", w) for w in np.linspace(*omegas, batch)]
-    prep = integ.prepare(models)
-    y0 = np.array([m.static_equilibrium() for m in models])
-    y1 = integ.run(models, y0, 50, 1, prepared=prep).state
-    run = lambda: integ.run(models, y1, periods // 2, periods // 2, prepared=prep,  # noqa: E731
-                            lyapunov=lyapunov)
-    return min(_cpu_seconds(run) for _ in range(3)) / (periods * 256 * batch) * 1e9
 
 
 def split_statistics(model, omegas, batch=4, periods=10):
@@ -108,8 +97,9 @@ def split_statistics(model, omegas, batch=4, periods=10):
                      if cr._regions_changed(y, yn, q0[3], q1[3], p) else -1.0)
             if theta <= 0.0:
                 continue
+            split = cr._split_step(y, y[:6], False, theta, tab, i, h[b, i], p, b)[0]
             s0, pieces = 0.0, 0
-            for _ in range(cr._MAX_SPLITS):        # as crossing._split_step
+            for _ in range(cr._MAX_SPLITS):        # as crossing._split_step, counting
                 pieces += 1
                 s1 = s0 + theta * (1.0 - s0)
                 y = _rk4(y, (s1 - s0) * h[b, i], _quad(tab, i, b, s0),
@@ -120,17 +110,22 @@ def split_statistics(model, omegas, batch=4, periods=10):
                 theta = cr._first_crossing(y, yt, qa, qe, rem, p)
                 if theta < 0.0:
                     break
+            if yt != split:
+                raise RuntimeError("the replay no longer follows crossing._split_step")
             splits += 1
             repeated += pieces > 1
     return splits / (batch * periods), repeated / max(splits, 1)
 
 
 def crossing_costs(model):
-    """Item 7: rows of :func:`_attractor_ns` and :func:`split_statistics` per Ω range."""
+    """Item 7: per Ω range, the SIMD kernel with crossing location on and off (64
+    trajectories, 1 thread, CPU) and :func:`split_statistics`."""
     out = {}
     for omegas in ((2.2, 2.5), (0.8, 1.0), (1.4, 1.6)):
         row = {f"{'on' if loc else 'off'}{' + tangent' if tan else ''}":
-               _attractor_ns(model, omegas, loc, tan) for loc in (True, False) for tan in (False, True)}
+               kernel_ns_per_step(model, 64, 40, lyapunov=tan, simd=True, cpu=True,
+                                  omegas=omegas, locate=loc, settle=50)
+               for loc in (True, False) for tan in (False, True)}
         row["split_steps_per_period"], row["split_again"] = split_statistics(model, omegas)
         out[f"omega {omegas[0]}-{omegas[1]}"] = row
         print(f"Ω {omegas[0]}–{omegas[1]}: " + "  ".join(
