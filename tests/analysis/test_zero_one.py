@@ -54,14 +54,18 @@ def test_short_or_bad_series():
     assert np.isnan(zero_one_test(np.array([1.0, np.nan] * 50)))
 
 
-def _direct_k(phi, c, n_cut):
-    """K_c by the definitions (GM09 (2.1)–(3.1)): M_c(n) as the direct average over j."""
-    j = np.arange(1, phi.size + 1)
+def _direct_k(phi, c, n_cut, dtype=np.float64):
+    """K_c by the definitions (GM09 (2.1)–(3.1)): M_c(n) as the direct average over j,
+    every sum in ``dtype`` (np.longdouble: the round-off reference)."""
+    phi, c = phi.astype(dtype), c.astype(dtype)
+    j = np.arange(1, phi.size + 1, dtype=dtype)
     z = np.cumsum(phi * np.exp(1j * j * c[:, None]), axis=1)
-    lags = np.arange(1, n_cut + 1)
-    msd = np.array([np.mean(np.abs(z[:, n:] - z[:, :-n]) ** 2, axis=1) for n in lags]).T
+    lags = np.arange(1, n_cut + 1, dtype=dtype)
+    msd = np.array([np.mean(np.abs(z[:, n:] - z[:, :-n]) ** 2, axis=1)
+                    for n in range(1, n_cut + 1)]).T
     d = msd - phi.mean() ** 2 * (1 - np.cos(lags * c[:, None])) / (1 - np.cos(c[:, None]))
-    return np.array([np.corrcoef(lags, row)[0, 1] for row in d])
+    dd, xx = d - d.mean(axis=1, keepdims=True), lags - lags.mean()
+    return ((dd * xx).sum(axis=1) / np.sqrt((dd * dd).sum(axis=1) * (xx * xx).sum())).astype(float)
 
 
 def test_k_statistics_equal_the_direct_definition_and_do_not_depend_on_the_batch():
@@ -84,22 +88,6 @@ def test_k_statistics_equal_the_direct_definition_and_do_not_depend_on_the_batch
         assert np.array_equal(k_statistics(phi, c, rows=rows), k[rows])
 
 
-def _long_double_k(phi, c, n_cut):
-    """K_c by the definitions, every sum in long double (the reference of the next test)."""
-    x = phi.astype(np.longdouble)
-    j = np.arange(1, phi.size + 1, dtype=np.longdouble)
-    lags = np.arange(1, n_cut + 1, dtype=np.longdouble)
-    out = []
-    for cc in c.astype(np.longdouble):
-        zr, zi = np.cumsum(x * np.cos(j * cc)), np.cumsum(x * np.sin(j * cc))
-        d = np.array([np.mean((zr[n:] - zr[:-n]) ** 2 + (zi[n:] - zi[:-n]) ** 2)
-                      for n in range(1, n_cut + 1)])
-        d -= x.mean() ** 2 * (1 - np.cos(lags * cc)) / (1 - np.cos(cc))
-        dd, xx = d - d.mean(), lags - lags.mean()
-        out.append(float((dd * xx).sum() / np.sqrt((dd * dd).sum() * (xx * xx).sum())))
-    return np.array(out)
-
-
 @pytest.mark.parametrize("mean,n", [(0.0, 2000), (50.0, 2000), (0.0, 10000)])
 def test_k_statistics_are_exact_to_round_off_on_long_and_mean_dominated_records(mean, n):
     # Quasi-periodic records (K_c ≈ 0, D_c bounded: the cancellation-prone case), plain and
@@ -112,7 +100,7 @@ def test_k_statistics_are_exact_to_round_off_on_long_and_mean_dominated_records(
     j = np.arange(n)
     phi = mean + 0.1 * (np.cos(j * np.sqrt(2.0)) + 0.5 * np.sin(j * (np.sqrt(5.0) - 1.0)))
     c = frequencies(100, 0)[::25]
-    np.testing.assert_allclose(k_statistics(phi, c), _long_double_k(phi, c, n // 10),
+    np.testing.assert_allclose(k_statistics(phi, c), _direct_k(phi, c, n // 10, np.longdouble),
                                rtol=0, atol=1e-11)
 
 

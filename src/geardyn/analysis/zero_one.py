@@ -118,8 +118,7 @@ def k_statistics(series, c: np.ndarray, n_cut: int | None = None,
     f = scipy.fft.rfft(x, m)
     acf = scipy.fft.irfft(f.real * f.real + f.imag * f.imag, m)[:n_cut]
     k = np.empty(rows.size)
-    loops.k_from_autocorrelation(x, mean, np.ascontiguousarray(acf), _phase_factors(n, key),
-                                 rows, k)
+    loops.k_from_autocorrelation(x, mean, acf, _phase_factors(n, key), rows, k)
     return k
 
 
