@@ -3,13 +3,14 @@
     python benchmarks/bench_study.py [--config config/config.yaml] [--cores 2]
                                      [--before OLD_TREE] [--targets all archive]
 
-Runs ``snakemake TARGETS --cores N --configfile CONFIG`` with this tree's Snakefile and
-``src/`` (so its warm numba cache is used) and the outputs in a fresh temporary
-directory (``--directory``; ``config/`` and ``envs/`` linked in as the archive reads
-them), then prints the wall time, the CPU time of all jobs (user + sys of the Snakemake
-process and every job it waited for) and, from the rules' ``benchmark:`` files, the CPU
-seconds, wall seconds and job count per rule (rules without one are "other": CPU total
-minus the rules measured).  Snakemake and job start-up are included, as in a real run.
+Runs ``scripts/snakemake.sh TARGETS --cores N --configfile CONFIG`` (the launcher
+``reproduce.sh`` uses, with its scheduler; plain ``snakemake`` for a tree without one)
+with this tree's Snakefile and ``src/`` (so its warm numba cache is used) and the outputs
+in a fresh temporary directory (``--directory``; ``config/`` and ``envs/`` linked in as
+the archive reads them), then prints the wall time, the CPU time of all jobs (user + sys
+of the Snakemake process and every job it waited for) and, from the rules' ``benchmark:``
+files, the CPU seconds, wall seconds and job count per rule (rules without one are
+"other": CPU total minus the rules measured).  Snakemake and job start-up are included, as in a real run.
 
 With ``--before OLD_TREE`` (a whole tree of the previous implementation, e.g. ``git
 archive 5982f0b | tar -x -C /tmp/prev``), the same study runs there too, one after the
@@ -178,7 +179,10 @@ def run_study(tree: Path, config: Path, cores: int, targets: list[str],
         (hook / "sitecustomize.py").write_text(_HOOK)
         before = resource.getrusage(resource.RUSAGE_CHILDREN)
         t0 = time.perf_counter()
-        proc = subprocess.run([str(BIN / "snakemake"), *targets, "--snakefile",
+        # the tree's own launcher, as reproduce.sh runs it (its scheduler), if it has one
+        launcher = tree / "scripts" / "snakemake.sh"
+        command = ["bash", str(launcher)] if launcher.is_file() else [str(BIN / "snakemake")]
+        proc = subprocess.run([*command, *targets, "--snakefile",
                                str(tree / "Snakefile"), "--directory", str(work), "--cores",
                                str(cores), "--configfile", str(config), "--quiet", "all",
                                # a seed is older than the tree's scripts: keep it by mtime

@@ -20,4 +20,7 @@ if compgen -G ".snakemake/locks/*" >/dev/null && ! snakemake_running_here; then
     echo "snakemake.sh: removing the stale lock of an interrupted run" >&2
     snakemake --unlock "$@" >/dev/null
 fi
-exec snakemake --rerun-incomplete "$@"
+# The greedy scheduler: among ready jobs of equal priority it starts those with the larger
+# input first (the most chaotic sweep chunks, whose analyses run longest: the study's
+# tail), and it needs no ILP solver process per scheduling round. An option given wins.
+exec snakemake --rerun-incomplete --scheduler greedy "$@"

@@ -318,3 +318,21 @@ def test_cores_1_and_cores_2_give_identical_data(serial_run, reference_run, stud
     assert pairs
     for a, b in pairs:
         _assert_same_data(a, b)
+
+
+@pytest.mark.workflow
+def test_one_core_runs_the_integrations_then_their_analyses_then_the_rest(serial_run, study):
+    """The scheduling order of workflow/rules/common.smk (PRIORITY_SWEEP > PRIORITY_ANALYSIS
+    > the other integrations): on one core every chunk of the sweep is integrated before
+    any is analysed, and every analysis ends before the trajectory job runs.  Without the
+    priorities an analysis may start as soon as its own chunk exists, and the trajectory
+    (ready from the start) anywhere in between."""
+    def written(path: Path) -> int:
+        return path.stat().st_mtime_ns
+
+    folder = serial_run / "sweeps" / study.subset_sweep
+    chunks, analyses = sorted(folder.glob("chunk*.nc")), sorted(folder.glob("indicators*.nc"))
+    assert len(chunks) >= 2 and len(analyses) == len(chunks), (chunks, analyses)
+    assert max(map(written, chunks)) < min(map(written, analyses))
+    trajectory = serial_run / "datasets" / f"trajectory_{study.cases[0]}.nc"
+    assert max(map(written, analyses)) < written(trajectory)

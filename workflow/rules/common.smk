@@ -66,12 +66,16 @@ def code_digest(*modules):
     return module_digest(*modules, package_dir=PACKAGE_DIR)
 
 
-# Scheduling (Snakemake starts the ready jobs of highest priority first): the two-thread
-# friction table while both cores are still free (else it waits for the last integration),
-# and every product (figure, table) as soon as its inputs exist, so that after the last
-# integration only its own products and the archive are left.
+# Scheduling (Snakemake starts the ready jobs of highest priority first, ties going to the
+# larger input files): the two-thread friction table while both cores are still free (else
+# it waits for the last integration), every product (figure, table) as soon as its inputs
+# exist; then the sweep integrations, then the chunk analyses, whose ties start the largest
+# chunk file first: chaotic records compress worst and need the longest record extension,
+# so the longest jobs start early and the short ones (trajectories, continuation) fill the end.
 PRIORITY_FIRST = 20
 PRIORITY_PRODUCT = 10
+PRIORITY_SWEEP = 2
+PRIORITY_ANALYSIS = 1
 
 
 def log_path(name):

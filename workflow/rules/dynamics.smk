@@ -19,6 +19,7 @@ rule sweep_chunk:
     benchmark:
         f"{OUT}/benchmarks/sweeps/{{sweep}}/chunk{{chunk}}.tsv"
     threads: 1
+    priority: PRIORITY_SWEEP
     resources:
         mem_mb=1000,
         runtime=30,
@@ -43,6 +44,7 @@ rule analyse_chunk:
     benchmark:
         f"{OUT}/benchmarks/sweeps/{{sweep}}/indicators{{chunk}}.tsv"
     threads: 1
+    priority: PRIORITY_ANALYSIS
     resources:
         mem_mb=2000,
         runtime=120,
