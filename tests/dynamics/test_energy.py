@@ -9,7 +9,6 @@ We integrate the work terms alongside the state (DOP853, rtol 1e-11) through con
 loss and friction reversals and check the balance closes.  The kernel's own trajectory
 must reproduce the energy change too.
 """
-import math
 from dataclasses import replace
 
 import numpy as np

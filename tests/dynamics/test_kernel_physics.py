@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from geardyn.dynamics import kernel
-from geardyn.dynamics.parameters import GearModel, SupportGroups
+from geardyn.dynamics.parameters import SupportGroups
 from geardyn.dynamics.reference import ReferenceSolver
 from geardyn.dynamics.simulate import Integrator
 from geardyn.dynamics.tables import build_tables

@@ -10,7 +10,7 @@ import json
 from pathlib import Path
 from typing import Mapping
 
-from ..stage import Output, Stage, open_inputs, write_output
+from ..stage import Output, Stage, open_inputs
 from .sections import EVALUATION_SECTIONS
 
 

@@ -142,7 +142,7 @@ def ehl_grid(slide_roll, speeds, loads, radii, lub: Lubricant, e_red: float,
 def build_friction_table(config: Mapping, workers: int | None = None) -> xr.Dataset:
     """The friction-stage dataset (see the module docstring) from a validated config."""
     fr, emp = config["friction"], config["friction"]["empirical"]
-    tab, f6 = fr["table"], fr["fig06"]
+    tab = fr["table"]
     gear = GearPair.from_config(config)
     lub = Lubricant.from_config(config)
     settings = EHLSettings.from_config(config)

@@ -33,7 +33,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import GeometryError
-from ..geometry import GearPair, ToothGeometry, involute
+from ..geometry import GearPair, ToothGeometry
 from .potential_energy import ToothProfile
 
 

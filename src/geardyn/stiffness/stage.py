@@ -9,7 +9,6 @@ the ISO 6336-1 values.  :func:`summary` gives the CLI numbers.
 
 from __future__ import annotations
 
-import math
 from typing import TYPE_CHECKING, Mapping
 
 import numpy as np
