@@ -22,7 +22,10 @@ Measures, in one run on this machine:
   7. ``--crossings``: what dead-zone crossing location costs (64 trajectories in 16 lanes,
      location on and off, plain and with the tangent, three Ω ranges) and how the split
      steps split (the scalar split replayed on recorded trajectories: how many split
-     steps per period, and how many of them split a second time).
+     steps per period, and how many of them split a second time);
+  8. ``--statistics``: the record's statistics on and off (off: what the record extension
+     runs), 64 trajectories in 16 lanes with the tangent, half the periods recorded, three
+     Ω ranges, the two alternating.
 """
 from __future__ import annotations
 
@@ -51,7 +54,7 @@ OUT = Path(__file__).resolve().parent / "results" / "dynamics.json"
 
 
 def kernel_ns_per_step(model, batch, periods, threads=1, lyapunov=False, simd=False,
-                       cpu=False, omegas=(2.2, 2.5), locate=True, settle=0):
+                       cpu=False, omegas=(2.2, 2.5), locate=True, settle=0, statistics=True):
     """Best of 3: wall ns (with ``cpu``: process CPU ns, all threads summed) per RK4 step
     per trajectory, Ω spread over ``omegas``, ``locate_crossings`` = ``locate``, from the
     static equilibrium or (``settle`` > 0) from the state after ``settle`` periods."""
@@ -65,7 +68,7 @@ def kernel_ns_per_step(model, batch, periods, threads=1, lyapunov=False, simd=Fa
     if settle:
         y0 = warm.state
     run = lambda: integ.run(models, y0, periods // 2, periods // 2, prepared=prep,  # noqa: E731
-                            lyapunov=lyapunov)
+                            lyapunov=lyapunov, statistics=statistics)
     dt = best(run, repeat=3) if not cpu else min(_cpu_seconds(run) for _ in range(3))
     return dt / (periods * 256 * batch) * 1e9
 
@@ -131,6 +134,23 @@ def crossing_costs(model):
         print(f"Ω {omegas[0]}–{omegas[1]}: " + "  ".join(
             f"{k} {v:.1f}" if "split" not in k else f"{k} {v:.2f}" for k, v in row.items()),
             flush=True)
+    return out
+
+
+def statistics_costs(model, rounds=2):
+    """Item 8: CPU ns per step with the record's statistics and without, per Ω range."""
+    out = {}
+    for omegas in ((2.2, 2.5), (0.8, 1.0), (1.4, 1.6)):
+        row = {"on": [], "off": []}
+        for r in range(rounds):
+            for stats in ((True, False) if r % 2 == 0 else (False, True)):
+                row["on" if stats else "off"].append(kernel_ns_per_step(
+                    model, 64, 80, lyapunov=True, simd=True, cpu=True, omegas=omegas,
+                    settle=50, statistics=stats))
+        out[f"omega {omegas[0]}-{omegas[1]}"] = row
+        print(f"Ω {omegas[0]}–{omegas[1]}: statistics on " + " / ".join(
+            f"{v:.1f}" for v in row["on"]) + "  off " + " / ".join(
+            f"{v:.1f}" for v in row["off"]) + " ns per step", flush=True)
     return out
 
 
@@ -295,13 +315,16 @@ def main():
     ap.add_argument("--points", type=int, default=1000, help="values per sweep of --alignment")
     ap.add_argument("--crossings", action="store_true",
                     help="only the cost of crossing location and the split statistics (item 7)")
+    ap.add_argument("--statistics", action="store_true",
+                    help="only the cost of the record's statistics (item 8)")
     args = ap.parse_args()
-    if args.crossings:
-        res = {"date": time.strftime("%Y-%m-%d %H:%M"), "load_average": os.getloadavg(),
-               "crossings": crossing_costs(GearModel.from_config(load_config())),
-               "load_average_end": os.getloadavg()}
-        _append(res)
-        return
+    for item, fn in (("crossings", crossing_costs), ("statistics", statistics_costs)):
+        if getattr(args, item):
+            res = {"date": time.strftime("%Y-%m-%d %H:%M"), "load_average": os.getloadavg(),
+                   item: fn(GearModel.from_config(load_config())),
+                   "load_average_end": os.getloadavg()}
+            _append(res)
+            return
     if args.alignment:
         model = GearModel.from_config(load_config())
         res = {"date": time.strftime("%Y-%m-%d %H:%M"), "load_average": os.getloadavg(),

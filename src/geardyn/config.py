@@ -118,8 +118,9 @@ def schema_dir() -> Path:
 
 
 def _load_yaml(path: Path) -> Any:
+    # libyaml's parser: the schemas load in 14 instead of 120 ms, paid by every CLI call
     with open(path, encoding="utf-8") as fh:
-        return yaml.safe_load(fh)
+        return yaml.load(fh, Loader=_SafeLoader)  # noqa: S506 (a SafeLoader)
 
 
 @lru_cache(maxsize=None)

@@ -122,6 +122,26 @@ def test_simd_divergence_equals_scalar(model):
                                    0, len(ms), lanes))
 
 
+@pytest.mark.parametrize("record", [False, True])
+def test_statistics_off_changes_no_other_output(batch, model, record):
+    """Without statistics (``stats`` of width 0, what the record extension asks for) the
+    scalar, SIMD and threaded drivers give the states, Poincaré points, status, λ1 and
+    trajectory records that they give with them, diverging trajectories included."""
+    ms, y0, _ = batch
+    bad = replace(model, mesh_damping=-0.5)
+    ms = [*ms, bad, replace(bad, omega=1.7)]
+    y0 = np.vstack([y0, [m.static_equilibrium() for m in ms[-2:]]])
+    prep = Integrator(SOLVER).prepare(ms)
+    for integ in (Integrator(SOLVER), Integrator(SOLVER, simd=False),
+                  Integrator(dict(SOLVER, batch_threads=2), simd=True)):
+        on, off = (integ.run(ms, y0, N_T, N_R, record_trajectory=record, prepared=prep,
+                             lyapunov=True, statistics=s) for s in (True, False))
+        assert on.stats.shape == (len(ms), kernel.N_STATS) and off.stats.shape == (len(ms), 0)
+        assert np.sum(on.status != kernel.STATUS_OK) == 2
+        for name in ("state", "poincare", "status", "trajectory", "force", "lle"):
+            np.testing.assert_array_equal(getattr(off, name), getattr(on, name))
+
+
 def test_cached_kernel_code_goes_stale_with_any_kernel_source():
     # the drivers inline the right-hand side from other files; numba alone would keep
     # their cached code after an edit of rhs.py

@@ -109,7 +109,8 @@ def analyse_values(models: Sequence[GearModel], final_states, poincare, lle, sta
         prepared = (grid, *(np.ascontiguousarray(np.concatenate([e.tables[k] for e in part]))
                             for k in range(3)))
         res = integ.run([models[e.index] for e in part], np.stack([e.start for e in part]),
-                        n_align, piece, prepared=prepared, lyapunov=lyapunov)
+                        n_align, piece, prepared=prepared, lyapunov=lyapunov,
+                        statistics=False)   # the extension keeps only the Poincaré record
         for j, e in enumerate(part):
             _advance(e, res, j, piece, integ.alignment)
             record = e.record[:e.periods]

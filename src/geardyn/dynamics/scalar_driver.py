@@ -103,13 +103,13 @@ def _divergence(y, bound):
 def _freeze(b, rec, n_record, tangent, Y, poincare, stats, lle):
     """Outputs of a diverged trajectory b at record period ``rec`` (< 0: in the transient):
     state 0 (the caller restarts the chain), this and later Poincaré points, the
-    statistics and λ1 NaN."""
+    statistics (if kept) and λ1 NaN."""
     for k in range(10):
         Y[b, k] = 0.0
     for r in range(max(rec, 0), n_record):
         for k in range(10):
             poincare[b, r, k] = np.nan
-    for col in range(N_STATS):
+    for col in range(stats.shape[1]):
         stats[b, col] = np.nan
     if tangent:
         lle[b] = np.nan
@@ -135,6 +135,7 @@ def _integrate_one(kind, Y, tab, h, par, n_transient, n_record, tangent_start, l
     n_steps = h.shape[1]
     tangent = lle.shape[0] > 0
     record_traj = traj.shape[1] > 0
+    statistics = stats.shape[1] > 0
     p = _model_params(kind, par, b)
     y = (Y[b, 0], Y[b, 1], Y[b, 2], Y[b, 3], Y[b, 4], Y[b, 5], Y[b, 6], Y[b, 7], Y[b, 8], Y[b, 9])
     v = _model_tangent0(kind)
@@ -152,7 +153,7 @@ def _integrate_one(kind, Y, tab, h, par, n_transient, n_record, tangent_start, l
         for i in range(n_steps):
             hi = h[b, i]
             y, v = _model_step(kind, y, v, tan, locate, tab, i, hi, p, b)
-            if rec >= 0:
+            if rec >= 0 and (statistics or record_traj):
                 q1 = _node(tab, i, 2, b)
                 delta = y[0] + y[2] - y[4]
                 f = _force(y, q1, p)
@@ -183,9 +184,10 @@ def _integrate_one(kind, Y, tab, h, par, n_transient, n_record, tangent_start, l
             return
     for k in range(10):
         Y[b, k] = y[k]
-    stats[b, S_X_MIN], stats[b, S_X_MAX], stats[b, S_X_SQ] = x_min, x_max, x_sq
-    stats[b, S_F_MIN], stats[b, S_F_MAX], stats[b, S_F_INT] = f_min, f_max, f_int
-    stats[b, S_T_SEP], stats[b, S_T_BACK], stats[b, S_T_TOTAL] = t_sep, t_back, t_total
+    if statistics:
+        stats[b, S_X_MIN], stats[b, S_X_MAX], stats[b, S_X_SQ] = x_min, x_max, x_sq
+        stats[b, S_F_MIN], stats[b, S_F_MAX], stats[b, S_F_INT] = f_min, f_max, f_int
+        stats[b, S_T_SEP], stats[b, S_T_BACK], stats[b, S_T_TOTAL] = t_sep, t_back, t_total
     if tangent:
         lle[b] = log_growth / max(n_record, 1)
 
@@ -198,7 +200,8 @@ def drive_block(kind, Y, tab, h, par, n_transient, n_record, tangent_start, loca
 
     Y : (B, 10) state, updated in place.  tab : (B, N, 3, Q) phase tables.  h : (B, N)
     step lengths in τ.  par : (B, P) constants.  poincare : (B, n_record, 10) out.
-    stats : (B, N_STATS) out.  status : (B,) int8 out.  traj : (B, T, 10) with
+    stats : (B, N_STATS) out, or (B, 0): no statistics (their per-step cost saved; the
+    states do not depend on them).  status : (B,) int8 out.  traj : (B, T, 10) with
     T = n_record·N + 1, or T = 0; traj_force : (B, T).  lle : (B,) out, or size 0: the
     largest Lyapunov exponent of the coupled δ-subsystem per mesh period over the recorded
     periods, from a tangent vector renormalised every period (Benettin) that starts (unit,
@@ -255,9 +258,10 @@ integrate_parallel = functools.partial(drive_parallel, DEFAULT)
 
 
 def allocate_outputs(n_batch: int, n_record: int, n_steps: int, record_trajectory: bool,
-                     lyapunov: bool = False):
+                     lyapunov: bool = False, statistics: bool = True):
     """Output arrays for :func:`integrate_block` (poincare, stats, status, traj, force, lle)."""
     t = n_record * n_steps + 1 if record_trajectory else 0
-    return (np.full((n_batch, n_record, 10), np.nan), np.zeros((n_batch, N_STATS)),
+    return (np.full((n_batch, n_record, 10), np.nan),
+            np.zeros((n_batch, N_STATS if statistics else 0)),
             np.zeros(n_batch, dtype=np.int8), np.zeros((n_batch, t, 10)),
             np.zeros((n_batch, t)), np.full(n_batch if lyapunov else 0, np.nan))

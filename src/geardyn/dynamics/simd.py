@@ -145,6 +145,7 @@ def _integrate_lanes(Y, tab, h, par, n_transient, n_record, tangent_start, locat
     n_steps = h.shape[1]
     tangent = lle.shape[0] > 0
     record_traj = traj.shape[1] > 0
+    statistics = stats.shape[1] > 0
     nl = b1 - b0
     w = np.zeros(_N_ROWS * W)
     tabl = np.empty((n_steps, 16 * W))
@@ -204,7 +205,7 @@ def _integrate_lanes(Y, tab, h, par, n_transient, n_record, tangent_start, locat
                                 w[(_R_YN + k) * W + l] = yn[k]
                             for k in range(6):
                                 w[(_R_VN + k) * W + l] = vn[k]
-            _lanes_accept(w, rec >= 0, W)
+            _lanes_accept(w, rec >= 0 and (statistics or record_traj), W)
             if record_traj and rec >= 0:
                 j = rec * n_steps + i + 1
                 for l in range(nl):
@@ -242,7 +243,7 @@ def _integrate_lanes(Y, tab, h, par, n_transient, n_record, tangent_start, locat
             b = b0 + l
             for k in range(10):
                 Y[b, k] = w[(_R_Y + k) * W + l]
-            for col in range(N_STATS):
+            for col in range(stats.shape[1]):
                 stats[b, col] = w[(_R_S + col) * W + l]
             if tangent:
                 lle[b] = log_growth[l] / max(n_record, 1)

@@ -19,7 +19,7 @@ class BatchResult:
 
     state: np.ndarray        # (B, 10) final state
     poincare: np.ndarray     # (B, n_record, 10)
-    stats: np.ndarray        # (B, N_STATS)
+    stats: np.ndarray        # (B, N_STATS), or (B, 0) if not asked for
     status: np.ndarray       # (B,) int8
     trajectory: np.ndarray   # (B, T, 10) or (B, 0, 10)
     force: np.ndarray        # (B, T)
@@ -62,16 +62,18 @@ class Integrator:
 
     def run(self, models: Sequence[GearModel], initial: np.ndarray, n_transient: int,
             n_record: int, record_trajectory: bool = False, prepared=None,
-            lyapunov: bool = False) -> BatchResult:
+            lyapunov: bool = False, statistics: bool = True) -> BatchResult:
         """Integrate every model from ``initial`` (B, 10) over the given mesh periods.
 
         With ``lyapunov`` the tangent vector starts ``lyapunov_alignment_periods`` before
-        the record (at period 0 if the transient is shorter)."""
+        the record (at period 0 if the transient is shorter).  Without ``statistics`` the
+        record's statistics (``stats``, docs/dynamics.md) are not accumulated: the same
+        states, Poincaré points and λ1, a few ns per recorded step less."""
         grid, tab, h, par = prepared if prepared is not None else self.prepare(models)
         n_batch = len(models)
         y = np.ascontiguousarray(np.asarray(initial, dtype=np.float64).reshape(n_batch, 10).copy())
         poincare, stats, status, traj, force, lle = kernel.allocate_outputs(
-            n_batch, n_record, h.shape[1], record_trajectory, lyapunov)
+            n_batch, n_record, h.shape[1], record_trajectory, lyapunov, statistics)
         simd = n_batch > 1 if self.simd is None else self.simd
         start = max(0, n_transient - self.alignment)
         if par.shape[1] == variants.N_PARAMS:
