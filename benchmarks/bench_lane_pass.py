@@ -1,7 +1,10 @@
 """The SIMD driver's step, pass by pass: what each pass over a 16-lane group costs, and
-whether fused multiply-adds make the RK4 pass faster.
+whether fused multiply-adds make the RK4 pass faster; with ``--before`` the whole SIMD
+kernel against another tree's in the same process.
 
     .venv/bin/python benchmarks/bench_lane_pass.py [--rounds 40] [--steps 20000]
+                                                   [--before OLD_SRC] [--periods 10]
+                                                   [--pairs 200]
 
 One 16-lane group of the default model (as bench_dynamics.py: Ω = 2.2 … 2.5, the
 states after 50 mesh periods) is stepped through its own phase tables by a loop that runs
@@ -19,14 +22,26 @@ gate and accept passes folded into one loop (the same bits), and the RK4 pass wi
 every multiply-add pair of eq. (37) and of the RK4 stages fused (``llvm.fma``, exactly
 rounded on every CPU, so the bits would not depend on the machine; FMA results differ
 from the kernel's by rounding).  ns per step per trajectory, best of ``--rounds`` rounds
-of ``--steps`` steps, the cases interleaved in every round.  Appends to
-results/lane_pass.{json,md}.
+of ``--steps`` steps, the cases interleaved in every round.
+
+A pass measured alone is not the kernel: a folded pass 20 % faster here was no faster in
+the kernel (benchmarks/RESULTS.md).  So ``--before OLD_SRC`` (e.g. ``git archive HEAD |
+tar -x -C /tmp/old``, then ``--before /tmp/old/src``, with the change in this tree) times
+``kernel.integrate_simd_block`` of OLD_SRC (imported as a second package) and of this
+tree on the same tables and states: 64 trajectories in 16 lanes, ``--periods`` mesh
+periods (half recorded, statistics kept), crossing location on, plain and with the
+tangent, in ``--pairs`` pairs of calls, the order alternating (ABBA).  It prints the best
+of each and the median of the paired ratios (this tree / before) with its quartiles, as
+this VM's speed drifts by up to 2× between runs, and checks that the two give the same
+bits (exit status 1 otherwise).  Appends to results/lane_pass.{json,md}.
 """
 
 from __future__ import annotations
 
 import argparse
 import os
+import time
+from pathlib import Path
 
 import numba as nb
 import numpy as np
@@ -41,9 +56,10 @@ from geardyn.dynamics.rhs import (P_2ZETA, P_BPX, P_BPY, P_BSX, P_BSY, P_CPX, P_
 from geardyn.dynamics.simd import (_N_ROWS, _R_FLAG, _R_H, _R_P, _R_Q, _R_S, _R_Y, _R_YN,
                                    _lanes_accept, _lanes_gate, _lanes_rk4,
                                    _lanes_rk4_tangent, _regionf, _w5, _w10, _wp)
+from geardyn.dynamics import kernel
 from geardyn.dynamics.simulate import Integrator
 from geardyn.dynamics.outputs import S_F_MAX, S_F_MIN, S_X_MAX, S_X_MIN
-from harness import append_results
+from harness import append_results, module_of_tree
 
 W = 16
 _BENCH = dict(nogil=True, error_model="numpy")   # compiled per run (not cached)
@@ -167,16 +183,22 @@ def _steps(w, tabl, n, case):
     return flagged
 
 
-def work_array(settle: int = 50):
-    """(w, tabl) of one 16-lane group of the default model (as ``bench_dynamics``), laid
-    out as ``_integrate_lanes`` lays them out, the states after ``settle`` mesh periods."""
+def group(settle: int = 50, batch: int = W):
+    """(models, tab, h, par, states) of ``batch`` trajectories of the default model
+    (as ``bench_dynamics``), the states after ``settle`` mesh periods."""
     base = GearModel.from_config(load_config())
-    models = [base.with_scalar("omega", om) for om in np.linspace(2.2, 2.5, W)]
+    models = [base.with_scalar("omega", om) for om in np.linspace(2.2, 2.5, batch)]
     integ = Integrator({"steps_per_period": 256, "locate_crossings": True,
                         "divergence_bound": 1e5})
     y0 = np.array([m.static_equilibrium() for m in models])
     y = integ.run(models, y0, settle, 1).state
     _, tab, h, par = integ.prepare(models)
+    return models, tab, h, par, y
+
+
+def work_array(settle: int = 50):
+    """(w, tabl) of one 16-lane group, laid out as ``_integrate_lanes`` lays them out."""
+    _, tab, h, par, y = group(settle)
     n_steps = h.shape[1]
     tabl = np.empty((n_steps, 16 * W))
     w = np.zeros(_N_ROWS * W)
@@ -195,14 +217,55 @@ def work_array(settle: int = 50):
     return w, tabl
 
 
+def kernel_rows(before: Path, rounds: int, periods: int):
+    """Whole-kernel rows: OLD_SRC's ``integrate_simd_block`` against this tree's, in
+    ``rounds`` pairs (order alternating, ABBA), so that the machine's drift cancels in the
+    paired ratios; best of each side and the median ratio with its quartiles."""
+    old = module_of_tree(before, "dynamics.kernel")
+    _, tab, h, par, y0 = group(50, 64)
+    n_t, n_r = periods // 2, periods - periods // 2
+    steps = periods * 256 * len(y0)
+    rows, same = [], True
+    for tangent in (False, True):
+        def run(k):
+            y = y0.copy()
+            out = kernel.allocate_outputs(len(y), n_r, h.shape[1], False, tangent, True)
+            t0 = time.process_time()
+            k.integrate_simd_block(y, tab, h, par, n_t, n_r, 0, True, 1e5, *out, 0, len(y), 0)
+            return (time.process_time() - t0) / steps * 1e9, (y, *out)
+        run(old), run(kernel)             # compile or load (not timed)
+        ns = {"before": [], "this tree": []}
+        for r in range(rounds):
+            pair = (("before", old), ("this tree", kernel))
+            res = {}
+            for name, k in (pair if r % 2 == 0 else pair[::-1]):
+                dt, res[name] = run(k)
+                ns[name].append(dt)
+            same &= all(np.array_equal(a, b, equal_nan=True)
+                        for a, b in zip(res["before"], res["this tree"]))
+        ratio = np.array(ns["this tree"]) / np.array(ns["before"])
+        q1, med, q3 = np.percentile(ratio, [25, 50, 75])
+        label = f"kernel, 64 in 16 lanes{' + tangent' if tangent else ''}"
+        rows.append({"case": f"{label}: before (best)", "ns": min(ns["before"]), "share": 1.0})
+        rows.append({"case": f"{label}: this tree (best; ratio: median of pairs)",
+                     "ns": min(ns["this tree"]), "share": med, "q1": q1, "q3": q3})
+    return same, rows
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--rounds", type=int, default=40)
     ap.add_argument("--steps", type=int, default=20000)
+    ap.add_argument("--before", type=Path, help="src/ of the tree to compare the kernel with")
+    ap.add_argument("--periods", type=int, default=10, help="mesh periods per kernel call")
+    ap.add_argument("--pairs", type=int, default=200, help="before/this-tree kernel pairs")
     args = ap.parse_args()
-    if args.rounds < 1 or args.steps < 1:
-        raise SystemExit("bench_lane_pass: --rounds and --steps must be >= 1")
-    import time
+    if args.rounds < 1 or args.steps < 1 or args.pairs < 1 or args.periods < 2:
+        raise SystemExit("bench_lane_pass: --rounds, --steps, --pairs must be >= 1, "
+                         "--periods >= 2")
+    if args.before is not None and not (args.before / "geardyn" / "dynamics").is_dir():
+        raise SystemExit(f"bench_lane_pass: --before {args.before}: no geardyn/dynamics there "
+                         "(give the src/ directory of a tree)")
 
     w, tabl = work_array()
     for _, case in CASES:                 # compile every case (not timed)
@@ -222,20 +285,30 @@ def main() -> int:
     same = bool(np.array_equal(states[0][:10 * W], states[1][:10 * W]))
     full = best[4]
     rows = [{"case": name, "ns": best[case], "share": best[case] / full} for name, case in CASES]
+    kernel_same = True
+    if args.before is not None:
+        kernel_same, more = kernel_rows(args.before, args.pairs, args.periods)
+        rows += more
     load = os.getloadavg()[0]
     print(f"16-lane group, {args.steps} steps, best of {args.rounds} rounds (load {load:.1f}); "
           f"{flagged} of {args.steps * W} lane-steps flagged by the gate; the folded pass "
-          f"gives row 4's states to the bit: {same}")
-    print(f"  {'case':46s} {'ns/step/traj':>12s} {'of a recorded step':>19s}")
+          f"gives row 4's states to the bit: {same}"
+          + (f"; the kernel of --before gives the same bits: {kernel_same}"
+             if args.before else ""))
+    print(f"  {'case':60s} {'ns/step/traj':>12s} {'ratio':>7s}")
     for r in rows:
-        print(f"  {r['case']:46s} {r['ns']:12.2f} {r['share']:19.2f}")
+        spread = f"  (quartiles {r['q1']:.3f}-{r['q3']:.3f})" if "q1" in r else ""
+        print(f"  {r['case']:60s} {r['ns']:12.2f} {r['share']:7.3f}{spread}")
     columns = [("case", "case", "s"), ("ns", "ns per step per trajectory", ".2f"),
-               ("share", "of a recorded step", ".2f")]
+               ("share", "ratio (pass rows: to a recorded step; kernel rows: to before)",
+                ".3f")]
     append_results("lane_pass", rows, columns,
                    f"{args.steps} steps, best of {args.rounds}, load {load:.1f}",
                    steps=args.steps, rounds=args.rounds, flagged=flagged,
-                   folded_same_states=same, load_average=load)
-    return 0 if same else 1
+                   folded_same_states=same, load_average=load,
+                   before=str(args.before) if args.before else None,
+                   kernel_same_bits=kernel_same if args.before else None)
+    return 0 if same and kernel_same else 1
 
 
 if __name__ == "__main__":
