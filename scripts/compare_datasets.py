@@ -2,6 +2,7 @@
 """Compare two result trees dataset by dataset, variable by variable, to the bit.
 
     python scripts/compare_datasets.py results/test /path/to/other/results/test
+                                       [--decoded | --regimes]
 
 Every NetCDF file (``*.nc``) present in either tree is opened raw (no CF decoding) and
 each variable and coordinate is compared for dtype, dimensions, shape, bytes and
@@ -18,6 +19,13 @@ is brought into the published one (:func:`geardyn.dynamics.sweep.by_parameter`) 
 other file has it, and every variable and coordinate present in both is compared to the
 bit (variables only one side has are listed; attributes are not compared).  Use it to
 compare results made before and after a change of layout.
+
+With ``--regimes`` it compares the science instead of the bits: for every bifurcation
+dataset (``datasets/bifurcation_*.nc``) both trees hold, how many sweep values carry a
+different regime label, how many of those are values where both runs' indicators agree,
+and the changes by kind (periodic, quasi-periodic, chaotic, undetermined, diverged); exit
+status 0 only if no label differs.  Use it when bits cannot match (another CPU, numpy's
+SIMD paths, a change of arithmetic): docs/archive.md, "Rerunning elsewhere".
 """
 
 from __future__ import annotations
@@ -140,17 +148,80 @@ def compare_trees(a: Path, b: Path, decoded: bool = False
     return len(files), bad
 
 
+def _family(label: str) -> str:
+    """periodic (every ``period_n``), quasi_periodic, chaotic, undetermined, diverged."""
+    return "periodic" if label.startswith("period_") else label
+
+
+def regime_changes(a: Path, b: Path) -> list[dict]:
+    """Per bifurcation dataset both trees hold: its values, the values whose regime label
+    differs, those of them where both runs' indicators agree, and the changes by kind
+    (unordered pairs of label families, counted)."""
+    from collections import Counter
+
+    rows = []
+    for pa in sorted((a / "datasets").glob("bifurcation_*.nc")):
+        pb = b / "datasets" / pa.name
+        if not pb.exists():
+            continue
+        with xr.open_dataset(pa) as x, xr.open_dataset(pb) as y:
+            if x.regime.shape != y.regime.shape:
+                raise ValueError(f"{pa.name}: regime grids differ, {x.regime.shape} vs "
+                                 f"{y.regime.shape} (compare runs of the same config)")
+            names = dict(zip(np.atleast_1d(x.regime.attrs["flag_values"]).tolist(),
+                             x.regime.attrs["flag_meanings"].split()))
+            ra, rb = x.regime.values.ravel(), y.regime.values.ravel()
+            agree = (x.indicators_agree.values.astype(bool)
+                     & y.indicators_agree.values.astype(bool)).ravel()
+        diff = ra != rb
+        kinds = Counter(" <-> ".join(sorted([_family(names[u]), _family(names[v])]))
+                        for u, v in zip(ra[diff].tolist(), rb[diff].tolist()))
+        rows.append({"sweep": pa.stem[len("bifurcation_"):], "values": ra.size,
+                     "differ": int(diff.sum()), "differ_agreeing": int((diff & agree).sum()),
+                     "changes": kinds})
+    return rows
+
+
+def _print_regimes(a: Path, b: Path) -> int:
+    try:
+        rows = regime_changes(a, b)
+    except ValueError as err:
+        print(f"compare_datasets: error: {err}", file=sys.stderr)
+        return 2
+    if not rows:
+        print(f"compare_datasets: error: no datasets/bifurcation_*.nc in both {a} and {b}",
+              file=sys.stderr)
+        return 2
+    total = {}
+    for r in rows:
+        print(f"REGIMES  {r['sweep']}: {r['differ']} of {r['values']} values change label "
+              f"({r['differ_agreeing']} where both runs' indicators agree)")
+        for kind, n in r["changes"].items():
+            total[kind] = total.get(kind, 0) + n
+    n, d = sum(r["values"] for r in rows), sum(r["differ"] for r in rows)
+    print(f"{'SAME LABELS' if not d else 'LABELS DIFFER'}: {d} of {n} values "
+          f"({100 * d / n:.2f} %) in {len(rows)} sweeps change label, "
+          f"{sum(r['differ_agreeing'] for r in rows)} of them where both runs' indicators "
+          f"agree" + (": " + ", ".join(f"{k} {v}" for k, v in sorted(
+              total.items(), key=lambda kv: -kv[1])) if d else ""))
+    return 0 if not d else 1
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("a", type=Path, help="result tree A, e.g. results/test")
     ap.add_argument("b", type=Path, help="result tree B")
     ap.add_argument("--decoded", action="store_true",
                     help="compare values across dataset layouts (see the module docstring)")
+    ap.add_argument("--regimes", action="store_true",
+                    help="compare the bifurcation datasets' regime labels instead of bits")
     args = ap.parse_args(argv)
     for p in (args.a, args.b):
         if not p.is_dir():
             print(f"compare_datasets: error: {p}: no such directory", file=sys.stderr)
             return 2
+    if args.regimes:
+        return _print_regimes(args.a, args.b)
     n, bad = compare_trees(args.a, args.b, args.decoded)
     data_bad, attrs_only = 0, {}
     for name, diffs in bad:

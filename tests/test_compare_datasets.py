@@ -70,3 +70,33 @@ def test_decoded_compares_values_across_layouts(tmp_path):
     res = subprocess.run([sys.executable, str(SCRIPT), "--decoded", str(a), str(c)],
                          capture_output=True, text=True, timeout=120)
     assert res.returncode == 1 and "x: values differ" in res.stdout
+
+
+def _regime_tree(root: Path, regime, agree) -> Path:
+    """A result tree with one bifurcation dataset: regime flags (1 = period_1, 2 = period_2,
+    3 = chaotic) and indicators_agree per value."""
+    (root / "datasets").mkdir(parents=True)
+    flags = {"units": "1", "long_name": "regime", "flag_values": np.array([1, 2, 3], np.int8),
+             "flag_meanings": "period_1 period_2 chaotic"}
+    ds = xr.Dataset({"regime": ("value", np.array(regime, np.int8), flags),
+                     "indicators_agree": ("value", np.array(agree, np.int8),
+                                          {"units": "1", "long_name": "indicators agree"})},
+                    coords={"value": ("value", np.arange(len(regime)),
+                                      {"units": "1", "long_name": "value index"})})
+    write_dataset(ds, root / "datasets" / "bifurcation_s.nc", title="t", config={"k": 1})
+    return root
+
+
+def test_regimes_counts_changed_labels_by_kind(tmp_path):
+    a = _regime_tree(tmp_path / "a", [1, 2, 3, 3], [1, 1, 1, 0])
+    b = _regime_tree(tmp_path / "b", [1, 3, 3, 2], [1, 1, 1, 1])
+    res = subprocess.run([sys.executable, str(SCRIPT), "--regimes", str(a), str(b)],
+                         capture_output=True, text=True, timeout=120)
+    assert res.returncode == 1, res.stdout + res.stderr
+    # values 1 and 3 change (period 2 <-> chaos); only value 1 agrees in both runs
+    assert "REGIMES  s: 2 of 4 values change label (1 where both runs' indicators agree)" \
+        in res.stdout
+    assert "chaotic <-> periodic 2" in res.stdout
+    same = subprocess.run([sys.executable, str(SCRIPT), "--regimes", str(a), str(a)],
+                          capture_output=True, text=True, timeout=120)
+    assert same.returncode == 0 and "SAME LABELS: 0 of 4 values" in same.stdout

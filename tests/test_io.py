@@ -99,6 +99,9 @@ def test_global_and_provenance_attributes(tmp_path):
                                                 "solver": {"steps_per_period": 256}}
     versions = json.loads(attrs["package_versions_json"])
     assert versions["numpy"] == np.__version__ and versions["geardyn"] == __version__
+    # numpy's SIMD paths shape the last bits (docs/archive.md): baseline + active targets
+    baseline, plus, *active = versions["numpy_cpu_dispatch"].split()
+    assert plus == "+" and baseline.isupper() and all(t.isupper() for t in active)
     assert attrs["command"] == "geardyn test"
 
 

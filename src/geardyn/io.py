@@ -86,14 +86,29 @@ def git_commit() -> str:
 
 
 def package_versions() -> dict[str, str]:
-    """Versions of Python, geardyn and the numerical packages that shape the data."""
+    """Versions of Python, geardyn and the numerical packages that shape the data, and
+    numpy's SIMD code paths on this machine (``numpy_cpu_dispatch``: its baseline and the
+    dispatch targets in use; their transcendental functions differ in the last bits, so
+    the data do: docs/archive.md, "Rerunning elsewhere")."""
     out = {"python": sys.version.split()[0], "geardyn": __version__}
     for name in _PACKAGES:
         try:
             out[name] = metadata.version(name)
         except metadata.PackageNotFoundError:
             out[name] = "not installed"
+    out["numpy_cpu_dispatch"] = _numpy_cpu_dispatch()
     return out
+
+
+def _numpy_cpu_dispatch() -> str:
+    """e.g. "X86_V2 + X86_V3 X86_V4 AVX512_ICL" (NPY_DISABLE_CPU_FEATURES removes targets)."""
+    try:
+        from numpy._core._multiarray_umath import (__cpu_baseline__, __cpu_dispatch__,
+                                                   __cpu_features__)
+    except ImportError:   # numpy's private names moved: say so rather than guess
+        return "unknown"
+    active = [t for t in __cpu_dispatch__ if __cpu_features__.get(t)]
+    return " ".join(__cpu_baseline__[-1:] + ["+"] + active)
 
 
 def _jsonable(value: Any) -> Any:

@@ -96,7 +96,10 @@ def test_extension_is_independent_of_the_batch(monkeypatch):
     config, models, stacked = _weak_chaos_values(mus)
     lengths = [2000, 4000, 6000, 8000, 10000]
     together = _extend(config, models, stacked, lengths)
-    assert sorted(set(together[1])) == [4000, 6000]   # 0.50 stops earlier than the others
+    # the values stop at different lengths, so the batch mixes them (which lengths, beyond
+    # 0.50 before 0.40, depends on the last bits of these chaotic records, i.e. on numpy's
+    # CPU dispatch: [6000, 6000, 4000] with AVX2, [8000, 6000, 4000] with AVX-512)
+    assert len(set(together[1])) >= 2 and together[1][2] < together[1][1]
     monkeypatch.setattr(record_extension, "EXTENSION_LANES", 1)
     one_lane = _extend(config, models, stacked, lengths)
     for b in range(len(mus)):
