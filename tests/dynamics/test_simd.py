@@ -194,3 +194,22 @@ def test_cache_stamps_are_the_sources_not_their_file_times(tmp_path):
     # the kernel's own functions: their file's content and the digest of geardyn/dynamics
     own = simd.integrate_simd_block._cache._impl.locator.get_source_stamp()
     assert own == (jit._content_digest(str(Path(simd.__file__).resolve())), jit.sources_digest())
+
+
+def test_a_tree_imported_as_another_package_keeps_its_own_cache_folder(tmp_path):
+    # benchmarks import a --before tree as package geardyn_before beside geardyn; sharing
+    # an index with it once left entries (their types pickled as geardyn_before.*) that
+    # this tree's processes could not load (ModuleNotFoundError at the first kernel call)
+    from numba.core import config
+
+    from geardyn.dynamics import jit, simd
+
+    fn = simd.integrate_simd_block.py_func
+    scope = {}
+    exec(compile("def f(x):\n    return x\n", simd.__file__, "exec"), scope)
+    other = scope["f"]
+    other.__module__ = "geardyn_before.dynamics.simd"
+    here = jit._UserDirLocator(fn, simd.__file__).get_cache_path()
+    there = jit._UserDirLocator(other, simd.__file__).get_cache_path()
+    assert Path(here) == Path(config.CACHE_DIR).resolve() / "geardyn.dynamics"
+    assert Path(there) == Path(config.CACHE_DIR).resolve() / "geardyn_before.dynamics"

@@ -14,6 +14,8 @@ the tree with the same sources finds the entries, one with other sources misses.
 package directory (``geardyn.dynamics``, ``geardyn.analysis``), not by absolute path, so
 every clone and copy of the tree shares one cache: ``scripts/numba-cache.sh`` keeps it in
 the user's cache directory, so a clone whose kernel sources are unchanged compiles nothing.
+A tree imported under another package name (``geardyn_before``, benchmarks' ``--before``)
+gets folders of its own.
 Each version of the sources has entries of its own (the stamp is part of their file names),
 so switching between versions recompiles each only once (~5 MB of entries per version).
 """
@@ -22,9 +24,10 @@ from __future__ import annotations
 
 import functools
 import hashlib
+import os
 from pathlib import Path
 
-from numba.core import caching
+from numba.core import caching, config
 
 # Strict IEEE arithmetic (no fastmath): a trajectory's bits do not depend on its batch
 # position, batch size or thread count, so any decomposition of a sweep gives the same data.
@@ -79,11 +82,21 @@ class _ContentStamp:
 
 
 class _UserDirLocator(_ContentStamp, caching.UserProvidedCacheLocator):
-    """NUMBA_CACHE_DIR, with the content stamp, in a folder named by the package directory."""
+    """NUMBA_CACHE_DIR, with the content stamp, in a folder named by the importing package
+    and the package directory (``geardyn.dynamics``)."""
+
+    def __init__(self, py_func, py_file):
+        super().__init__(py_func, py_file)
+        # a second tree imported beside this one (a benchmark's --before tree, as package
+        # geardyn_before) files its entries apart: their index keys pickle its types by
+        # module name, and this tree's processes could no longer read a shared index
+        package = py_func.__module__.partition(".")[0]
+        self._cache_path = os.path.join(os.path.abspath(config.CACHE_DIR),
+                                        self.get_suitable_cache_subpath(py_file, package))
 
     @classmethod
-    def get_suitable_cache_subpath(cls, py_file):
-        return "geardyn." + Path(py_file).resolve().parent.name
+    def get_suitable_cache_subpath(cls, py_file, package="geardyn"):
+        return f"{package}." + Path(py_file).resolve().parent.name
 
 
 class _InTreeLocator(_ContentStamp, caching.InTreeCacheLocator):
