@@ -25,7 +25,11 @@ Measures, in one run on this machine:
      steps per period, and how many of them split a second time);
   8. ``--statistics``: the record's statistics on and off (off: what the record extension
      runs), 64 trajectories in 16 lanes with the tangent, half the periods recorded, three
-     Ω ranges, the two alternating.
+     Ω ranges, the two alternating;
+  9. ``--widths``: the SIMD kernel at group widths 16, 8 and 4 on the same 64 trajectories
+     (fig09b's μ0 = 0.05, settled 100 periods, three Ω ranges, plain and with the tangent),
+     the widths alternating in one process, CPU ns per lane-step (median and best of 7);
+     the three widths must give the same bits.
 """
 from __future__ import annotations
 
@@ -151,6 +155,46 @@ def statistics_costs(model, rounds=2):
         print(f"Ω {omegas[0]}–{omegas[1]}: statistics on " + " / ".join(
             f"{v:.1f}" for v in row["on"]) + "  off " + " / ".join(
             f"{v:.1f}" for v in row["off"]) + " ns per step", flush=True)
+    return out
+
+
+def width_costs(model, rounds=7, batch=64, periods=20):
+    """Item 9: CPU ns per lane-step of ``kernel.integrate_simd_block`` at ``lanes`` = 16,
+    8, 4 (runtime argument: one specialisation), alternating; raises if the widths'
+    states differ (each lane equals the scalar kernel, so they must not)."""
+    from geardyn.dynamics import kernel
+
+    model = model.with_scalar("friction_coefficient", 0.05)
+    integ = Integrator({"steps_per_period": 256, "locate_crossings": True,
+                        "divergence_bound": 1e5}, simd=True)
+    out = {}
+    for omegas in ((2.2, 2.5), (0.8, 1.0), (0.5, 3.5)):
+        models = [model.with_scalar("omega", w) for w in np.linspace(*omegas, batch)]
+        prep = integ.prepare(models)
+        _, tab, h, par = prep
+        y0 = integ.run(models, np.array([m.static_equilibrium() for m in models]), 100, 1,
+                       prepared=prep).state
+        for tangent in (False, True):
+            ns, states = {16: [], 8: [], 4: []}, {}
+            for _ in range(rounds):
+                for lanes in ns:
+                    y = y0.copy()
+                    outs = kernel.allocate_outputs(batch, periods, h.shape[1], False, tangent,
+                                                   True)
+                    t = time.process_time()
+                    kernel.integrate_simd_block(y, tab, h, par, 0, periods, 0, True, 1e5,
+                                                *outs, 0, batch, lanes)
+                    ns[lanes].append((time.process_time() - t) / (periods * 256 * batch) * 1e9)
+                    states[lanes] = y
+            if not all(np.array_equal(states[16], states[w]) for w in (8, 4)):
+                raise RuntimeError("SIMD group widths gave different states")
+            row = {f"W={w}": {"median": float(np.median(v)), "best": min(v)}
+                   for w, v in ns.items()}
+            key = f"omega {omegas[0]}-{omegas[1]}{' + tangent' if tangent else ''}"
+            out[key] = row
+            print(f"{key:28s} " + "  ".join(f"{w} {r['median']:5.1f} ({r['best']:5.1f})"
+                                            for w, r in row.items()) + "  ns, median (best)",
+                  flush=True)
     return out
 
 
@@ -317,8 +361,11 @@ def main():
                     help="only the cost of crossing location and the split statistics (item 7)")
     ap.add_argument("--statistics", action="store_true",
                     help="only the cost of the record's statistics (item 8)")
+    ap.add_argument("--widths", action="store_true",
+                    help="only the SIMD kernel at group widths 16, 8, 4 (item 9)")
     args = ap.parse_args()
-    for item, fn in (("crossings", crossing_costs), ("statistics", statistics_costs)):
+    for item, fn in (("crossings", crossing_costs), ("statistics", statistics_costs),
+                     ("widths", width_costs)):
         if getattr(args, item):
             res = {"date": time.strftime("%Y-%m-%d %H:%M"), "load_average": os.getloadavg(),
                    item: fn(GearModel.from_config(load_config())),

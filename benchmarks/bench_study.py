@@ -2,6 +2,7 @@
 
     python benchmarks/bench_study.py [--config config/config.yaml] [--cores 2]
                                      [--before OLD_TREE] [--targets all archive]
+                                     [--keep DIR]
 
 Runs ``scripts/snakemake.sh TARGETS --cores N --configfile CONFIG`` (the launcher
 ``reproduce.sh`` uses, with its scheduler; plain ``snakemake`` for a tree without one)
@@ -24,6 +25,9 @@ exact split is taken at process exit instead: a ``sitecustomize`` hook (on ``PYT
 of the run only) appends each Python process's own CPU (user + sys, its waited children
 included), its rule and whether it loaded numba to a file; Snakemake's own process is the
 row ``snakemake``.
+
+``--keep DIR`` keeps each run's ``results/<run>/`` as ``DIR/this_tree`` (and
+``DIR/before``), so two runs' data can be compared (``scripts/compare_datasets.py``).
 
 With ``--seed RUN_DIR`` (e.g. ``results/paper`` of a finished run) the intermediate,
 sweep and dataset files of that run are copied in first, so only the tail runs: tables,
@@ -163,7 +167,7 @@ def _warm(tree: Path, config: Path) -> None:
 
 
 def run_study(tree: Path, config: Path, cores: int, targets: list[str],
-              seed: Path | None = None) -> dict:
+              seed: Path | None = None, keep: Path | None = None) -> dict:
     run = yaml.safe_load(config.read_text())["run"]
     with tempfile.TemporaryDirectory(prefix="geardyn-study-") as tmp:
         work = Path(tmp)
@@ -195,6 +199,8 @@ def run_study(tree: Path, config: Path, cores: int, targets: list[str],
             raise SystemExit(f"snakemake failed in {tree} (exit {proc.returncode})")
         split = _split(work / "results" / run / "benchmarks")
         exact = _exact(hook / "cpu.jsonl")
+        if keep is not None:
+            shutil.copytree(work / "results" / run, keep, symlinks=True)
     cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
     for rule, row in split.items():
         hooked = exact.pop(rule, {})
@@ -222,14 +228,19 @@ def main() -> int:
     ap.add_argument("--targets", nargs="+", default=["all", "archive"])
     ap.add_argument("--seed", type=Path, help="a finished run directory (results/<run>) whose "
                     "intermediate/, sweeps/ and datasets/ are copied in: only the tail runs")
+    ap.add_argument("--keep", type=Path, help="copy each run's results/<run>/ to KEEP/this_tree "
+                    "(and KEEP/before), e.g. for scripts/compare_datasets.py")
     args = ap.parse_args()
+    if args.keep is not None and args.keep.exists():
+        ap.error(f"--keep {args.keep}: exists; give a new directory")
     trees = [("this tree", REPO)] + ([("before", args.before.resolve())] if args.before else [])
     results = {}
     for label, tree in trees:
         config = (tree / args.config).resolve()
         if args.seed is None:   # a seeded run integrates nothing
             _warm(tree, config)
-        results[label] = run_study(tree, config, args.cores, args.targets, args.seed)
+        keep = args.keep / label.replace(" ", "_") if args.keep is not None else None
+        results[label] = run_study(tree, config, args.cores, args.targets, args.seed, keep)
     load = os.getloadavg()[0]
     rows = []
     print(f"study {args.config}, targets {' '.join(args.targets)}, --cores {args.cores} "

@@ -29,8 +29,8 @@ sweeps:
     start: 0.5
     stop: 3.5
     points: 1000
-    chunks: 2
-    chains: 4
+    chunks: 1
+    chains: 8
     overlap: 10
     directions:
     - up
@@ -44,8 +44,8 @@ sweeps:
     start: 0.5
     stop: 3.5
     points: 1000
-    chunks: 2
-    chains: 4
+    chunks: 1
+    chains: 8
     overlap: 10
     directions:
     - up
@@ -59,8 +59,8 @@ sweeps:
     start: 0.5
     stop: 3.5
     points: 1000
-    chunks: 2
-    chains: 4
+    chunks: 1
+    chains: 8
     overlap: 10
     directions:
     - up
@@ -74,8 +74,8 @@ sweeps:
     start: 0.0
     stop: 1.6e-05
     points: 1000
-    chunks: 2
-    chains: 4
+    chunks: 1
+    chains: 8
     overlap: 10
     directions:
     - up
@@ -90,8 +90,8 @@ sweeps:
     start: 0.0
     stop: 1.6e-05
     points: 1000
-    chunks: 2
-    chains: 4
+    chunks: 1
+    chains: 8
     overlap: 10
     directions:
     - up
@@ -106,8 +106,8 @@ sweeps:
     start: 0.0
     stop: 1.6e-05
     points: 1000
-    chunks: 2
-    chains: 4
+    chunks: 1
+    chains: 8
     overlap: 10
     directions:
     - up
@@ -122,8 +122,8 @@ sweeps:
     start: 0.0
     stop: 1.0
     points: 1000
-    chunks: 2
-    chains: 4
+    chunks: 1
+    chains: 8
     overlap: 10
     directions:
     - up
@@ -138,8 +138,8 @@ sweeps:
     start: 0.0
     stop: 1.0
     points: 1000
-    chunks: 2
-    chains: 4
+    chunks: 1
+    chains: 8
     overlap: 10
     directions:
     - up
@@ -154,8 +154,8 @@ sweeps:
     start: 0.0
     stop: 1.0
     points: 1000
-    chunks: 2
-    chains: 4
+    chunks: 1
+    chains: 8
     overlap: 10
     directions:
     - up

@@ -1,7 +1,8 @@
 # The paper study at paper resolution (docs/model.md#paper-results): >= 1000 values per bifurcation
 # panel and direction, 500 transient + 200 recorded mesh periods, 256 steps per period.
-# Each sweep: 2 jobs of 4 continuation chains per direction (8 SIMD lanes each); the chains
-# are those of 8 chunks of one chain, so the data do not depend on that split.
+# Each sweep: 1 job of 8 continuation chains per direction (16 SIMD lanes); the chains are
+# those of 8 chunks of one chain, so the data do not depend on that split (benchmarks/
+# RESULTS.md, "Whole study": one job per sweep takes 14-19 % less time here than two of 4).
 # Every key, its unit and default: src/geardyn/schemas/*.schema.yaml and config/README.md.
 run: paper
 
@@ -14,18 +15,18 @@ solver:
 # Fig. 11: vs half backlash at Ω = 2.4. Fig. 13: vs μ0 at Ω = 2.4 for ζ = 0.05, 0.07, 0.09
 # (the paper does not state Fig. 13's backlash: the default 40 µm is used).
 sweeps:
-  fig09a: &speed {parameter: omega, start: 0.5, stop: 3.5, points: 1000, chunks: 2, chains: 4,
+  fig09a: &speed {parameter: omega, start: 0.5, stop: 3.5, points: 1000, chunks: 1, chains: 8,
                   overlap: 10, directions: [up, down], set: {friction_coefficient: 0.0},
                   figure: fig09, panel: a}
   fig09b: {<<: *speed, set: {friction_coefficient: 0.05}, panel: b}
   fig09c: {<<: *speed, set: {friction_coefficient: 0.09}, panel: c}
-  fig11a: &backlash {parameter: half_backlash, start: 0.0, stop: 1.6e-5, points: 1000, chunks: 2,
-                     chains: 4, overlap: 10, directions: [up, down],
+  fig11a: &backlash {parameter: half_backlash, start: 0.0, stop: 1.6e-5, points: 1000, chunks: 1,
+                     chains: 8, overlap: 10, directions: [up, down],
                      set: {omega: 2.4, friction_coefficient: 0.0}, figure: fig11, panel: a}
   fig11b: {<<: *backlash, set: {omega: 2.4, friction_coefficient: 0.05}, panel: b}
   fig11c: {<<: *backlash, set: {omega: 2.4, friction_coefficient: 0.09}, panel: c}
   fig13a: &friction {parameter: friction_coefficient, start: 0.0, stop: 1.0, points: 1000,
-                     chunks: 2, chains: 4, overlap: 10, directions: [up, down],
+                     chunks: 1, chains: 8, overlap: 10, directions: [up, down],
                      set: {omega: 2.4, mesh_damping_ratio: 0.05}, figure: fig13, panel: a}
   fig13b: {<<: *friction, set: {omega: 2.4, mesh_damping_ratio: 0.07}, panel: b}
   fig13c: {<<: *friction, set: {omega: 2.4, mesh_damping_ratio: 0.09}, panel: c}

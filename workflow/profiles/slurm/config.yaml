@@ -11,7 +11,7 @@
 
 executor: slurm
 # SLURM jobs queued or running at once (with the groups below the paper config needs
-# 38 in all, so everything can queue at once).
+# 34 in all, so everything can queue at once).
 jobs: 100
 # Submissions per second: gentle on slurmctld.
 max-jobs-per-timespan: "10/1s"
@@ -44,17 +44,17 @@ default-resources:
   mem_mb: 1000
 
 # --- job sizing --------------------------------------------------------------------------
-# Measured (docs/slurm.md, "Sizing"): one paper-config chunk (2 directions x 4 chains of
-# 125 values + 10 warm-up, 8 SIMD lanes, x 700 mesh periods x 256 steps) takes 15-35 s on
-# one shared core (load 8-10), its analysis 17 s (Fig. 9b) to 10 min (Fig. 13b); a
-# trajectory case of the test config 2-4 s. Submitted one by one these would be 18 + 12
+# Measured (docs/slurm.md, "Sizing"): one paper-config chunk (2 directions x 8 chains of
+# 125 values + 10 warm-up, 16 SIMD lanes, x 700 mesh periods x 256 steps) takes 10-17 s on
+# one core, its analysis 9 s (Fig. 9b) to 71 s (Fig. 13b); a
+# trajectory case of the test config 2-4 s. Submitted one by one these would be 9 + 12
 # jobs of seconds, dominated by queue wait and start-up. Grouping bundles them: 6
 # chunks (or all 12 cases, or all 9 assemblies) form one SLURM job, run one after another
 # on one CPU (`cores: 1` is the width of a group job; it does not limit how many jobs are
-# queued at once: that is `jobs`). The paper config then submits 38 SLURM jobs: 3 chunk
-# groups of ~1 min of integration each, 9 groups of 2 chunk analyses (seconds
+# queued at once: that is `jobs`). The paper config then submits 34 SLURM jobs: 2 chunk
+# groups of ~1-2 min of integration each, 5 groups of 2 chunk analyses (seconds
 # for periodic chunks, minutes for chunks whose records are extended, docs/analysis.md,
-# "Record extension"), 1 trajectory group, 1 assembly group and 24 single jobs (stages,
+# "Record extension"), 1 trajectory group, 1 assembly group and 25 single jobs (stages,
 # the 9 continuations, figures, tables).
 # Grouping changes where jobs run, never what they compute: the chunk decomposition is the
 # config's (`sweeps.<name>.chunks`, `chains`), so results are identical with or without
