@@ -46,7 +46,7 @@ default-resources:
 # --- job sizing --------------------------------------------------------------------------
 # Measured (docs/slurm.md, "Sizing"): one paper-config chunk (2 directions x 8 chains of
 # 125 values + 10 warm-up, 16 SIMD lanes, x 700 mesh periods x 256 steps) takes 10-17 s on
-# one core, its analysis 9 s (Fig. 9b) to 71 s (Fig. 13b); a
+# one core, its analysis 9 s (Fig. 9b) to 71-84 s (Fig. 13b); a
 # trajectory case of the test config 2-4 s. Submitted one by one these would be 9 + 12
 # jobs of seconds, dominated by queue wait and start-up. Grouping bundles them: 6
 # chunks (or all 12 cases, or all 9 assemblies) form one SLURM job, run one after another
