@@ -52,7 +52,7 @@ from geardyn.dynamics.parameters import GearModel
 from geardyn.dynamics.reference import ReferenceSolver
 from geardyn.dynamics.simulate import Integrator
 from geardyn.dynamics.sweep import run_chains
-from harness import best
+from harness import best, simd_block_ns
 
 OUT = Path(__file__).resolve().parent / "results" / "dynamics.json"
 
@@ -178,14 +178,9 @@ def width_costs(model, rounds=7, batch=64, periods=20):
             ns, states = {16: [], 8: [], 4: []}, {}
             for _ in range(rounds):
                 for lanes in ns:
-                    y = y0.copy()
-                    outs = kernel.allocate_outputs(batch, periods, h.shape[1], False, tangent,
-                                                   True)
-                    t = time.process_time()
-                    kernel.integrate_simd_block(y, tab, h, par, 0, periods, 0, True, 1e5,
-                                                *outs, 0, batch, lanes)
-                    ns[lanes].append((time.process_time() - t) / (periods * 256 * batch) * 1e9)
-                    states[lanes] = y
+                    dt, (states[lanes], *_) = simd_block_ns(
+                        kernel.integrate_simd_block, y0, tab, h, par, 0, periods, tangent, lanes)
+                    ns[lanes].append(dt)
             if not all(np.array_equal(states[16], states[w]) for w in (8, 4)):
                 raise RuntimeError("SIMD group widths gave different states")
             row = {f"W={w}": {"median": float(np.median(v)), "best": min(v)}

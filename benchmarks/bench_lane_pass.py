@@ -59,7 +59,7 @@ from geardyn.dynamics.simd import (_N_ROWS, _R_FLAG, _R_H, _R_P, _R_Q, _R_S, _R_
 from geardyn.dynamics import kernel
 from geardyn.dynamics.simulate import Integrator
 from geardyn.dynamics.outputs import S_F_MAX, S_F_MIN, S_X_MAX, S_X_MIN
-from harness import append_results, module_of_tree
+from harness import append_results, module_of_tree, simd_block_ns
 
 W = 16
 _BENCH = dict(nogil=True, error_model="numpy")   # compiled per run (not cached)
@@ -224,15 +224,10 @@ def kernel_rows(before: Path, rounds: int, periods: int):
     old = module_of_tree(before, "dynamics.kernel")
     _, tab, h, par, y0 = group(50, 64)
     n_t, n_r = periods // 2, periods - periods // 2
-    steps = periods * 256 * len(y0)
     rows, same = [], True
     for tangent in (False, True):
         def run(k):
-            y = y0.copy()
-            out = kernel.allocate_outputs(len(y), n_r, h.shape[1], False, tangent, True)
-            t0 = time.process_time()
-            k.integrate_simd_block(y, tab, h, par, n_t, n_r, 0, True, 1e5, *out, 0, len(y), 0)
-            return (time.process_time() - t0) / steps * 1e9, (y, *out)
+            return simd_block_ns(k.integrate_simd_block, y0, tab, h, par, n_t, n_r, tangent)
         run(old), run(kernel)             # compile or load (not timed)
         ns = {"before": [], "this tree": []}
         for r in range(rounds):

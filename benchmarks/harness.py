@@ -46,6 +46,21 @@ def module_of_tree(src: Path, name: str):
     return importlib.import_module(f"geardyn_before.{name}")
 
 
+def simd_block_ns(block: Callable, y0, tab, h, par, n_transient: int, n_record: int,
+                  tangent: bool, lanes: int = 0) -> tuple[float, tuple]:
+    """One call of ``block`` (an ``integrate_simd_block``: this tree's, or a ``--before``
+    tree's) from states ``y0``, crossing location on, statistics kept: process CPU ns per
+    step per trajectory, and its outputs (the final states first)."""
+    from geardyn.dynamics.kernel import allocate_outputs
+
+    y = y0.copy()
+    out = allocate_outputs(len(y), n_record, h.shape[1], False, tangent, True)
+    t0 = time.process_time()
+    block(y, tab, h, par, n_transient, n_record, 0, True, 1e5, *out, 0, len(y), lanes)
+    steps = (n_transient + n_record) * h.shape[1] * len(y)
+    return (time.process_time() - t0) / steps * 1e9, (y, *out)
+
+
 def best(fn: Callable, repeat: int) -> float:
     """Best wall time of ``repeat`` calls (s)."""
     return timed(fn, repeat)[0]

@@ -32,6 +32,7 @@ from __future__ import annotations
 
 import argparse
 import sys
+from collections import Counter
 from pathlib import Path
 
 import numpy as np
@@ -157,8 +158,6 @@ def regime_changes(a: Path, b: Path) -> list[dict]:
     """Per bifurcation dataset both trees hold: its values, the values whose regime label
     differs, those of them where both runs' indicators agree, and the changes by kind
     (unordered pairs of label families, counted)."""
-    from collections import Counter
-
     rows = []
     for pa in sorted((a / "datasets").glob("bifurcation_*.nc")):
         pb = b / "datasets" / pa.name
@@ -192,18 +191,17 @@ def _print_regimes(a: Path, b: Path) -> int:
         print(f"compare_datasets: error: no datasets/bifurcation_*.nc in both {a} and {b}",
               file=sys.stderr)
         return 2
-    total = {}
+    total = Counter()
     for r in rows:
         print(f"REGIMES  {r['sweep']}: {r['differ']} of {r['values']} values change label "
               f"({r['differ_agreeing']} where both runs' indicators agree)")
-        for kind, n in r["changes"].items():
-            total[kind] = total.get(kind, 0) + n
+        total.update(r["changes"])
     n, d = sum(r["values"] for r in rows), sum(r["differ"] for r in rows)
     print(f"{'SAME LABELS' if not d else 'LABELS DIFFER'}: {d} of {n} values "
           f"({100 * d / n:.2f} %) in {len(rows)} sweeps change label, "
           f"{sum(r['differ_agreeing'] for r in rows)} of them where both runs' indicators "
-          f"agree" + (": " + ", ".join(f"{k} {v}" for k, v in sorted(
-              total.items(), key=lambda kv: -kv[1])) if d else ""))
+          f"agree" + (": " + ", ".join(f"{k} {v}" for k, v in total.most_common())
+              if d else ""))
     return 0 if not d else 1
 
 
