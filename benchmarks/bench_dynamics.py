@@ -20,9 +20,11 @@ Measures, in one run on this machine:
      SIMD on 1 and 2 threads) of another source tree (e.g. the starting commit) and of
      this one, alternating in subprocesses of the same run (alone or after ``--variants``);
   7. ``--crossings``: what dead-zone crossing location costs (64 trajectories in 16 lanes,
-     location on and off, plain and with the tangent, three Ω ranges) and how the split
-     steps split (the scalar split replayed on recorded trajectories: how many split
-     steps per period, and how many of them split a second time);
+     location on and off, plain and with the tangent, three Ω ranges and fig09's whole
+     0.5–3.5) and how the split steps split (the scalar split replayed on recorded
+     trajectories: how many split steps per period, and how many of them split a second
+     time), hence the kernel's ns per split step; and what one split step is made of
+     (:func:`split_anatomy`);
   8. ``--statistics``: the record's statistics on and off (off: what the record extension
      runs), 64 trajectories in 16 lanes with the tangent, half the periods recorded, three
      Ω ranges, the two alternating;
@@ -44,12 +46,15 @@ from pathlib import Path
 import subprocess
 from dataclasses import replace
 
+import numba as nb
 import numpy as np
 from scipy.integrate import solve_ivp
 
 from geardyn.config import load_config
+from geardyn.dynamics import crossing as _cr
 from geardyn.dynamics.parameters import GearModel
 from geardyn.dynamics.reference import ReferenceSolver
+from geardyn.dynamics.rhs import _node, _params, _quad, _rk4
 from geardyn.dynamics.simulate import Integrator
 from geardyn.dynamics.sweep import run_chains
 from harness import best, simd_block_ns
@@ -77,13 +82,9 @@ def kernel_ns_per_step(model, batch, periods, threads=1, lyapunov=False, simd=Fa
     return dt / (periods * 256 * batch) * 1e9
 
 
-def split_statistics(model, omegas, batch=4, periods=10):
-    """Split steps per period and trajectory, and the fraction that split more than once:
-    the scalar kernel's crossing test and split loop (:mod:`geardyn.dynamics.crossing`)
-    replayed step by step on recorded trajectories."""
-    from geardyn.dynamics import crossing as cr
-    from geardyn.dynamics.rhs import _node, _quad, _rk4
-
+def _recorded(model, omegas, batch, periods):
+    """(tab, h, par, trajectory) of ``batch`` trajectories over Ω ∈ ``omegas``, settled
+    100 mesh periods, then ``periods`` recorded step by step (the scalar kernel)."""
     integ = Integrator({"steps_per_period": 256, "locate_crossings": True,
                         "divergence_bound": 1e5}, simd=False)
     models = [model.with_scalar("omega", w) for w in np.linspace(*omegas, batch)]
@@ -92,35 +93,51 @@ def split_statistics(model, omegas, batch=4, periods=10):
     y0 = np.array([m.static_equilibrium() for m in models])
     state = integ.run(models, y0, 100, 1, prepared=prep).state
     traj = integ.run(models, state, 0, periods, prepared=prep, record_trajectory=True).trajectory
-    splits, repeated = 0, 0
-    for b in range(batch):
+    return tab, h, par, traj
+
+
+def _flagged_steps(tab, h, par, traj):
+    """(trajectory, step) of every recorded step that the kernel's region gate flags."""
+    for b in range(traj.shape[0]):
         p = tuple(par[b])
         for s in range(traj.shape[1] - 1):
             i = s % h.shape[1]
             y = tuple(traj[b, s])
             q0, qm, q1 = _node(tab, i, 0, b), _node(tab, i, 1, b), _node(tab, i, 2, b)
-            yn = _rk4(y, h[b, i], q0, qm, q1, p)
-            theta = (cr._first_crossing(y, yn, q0, q1, h[b, i], p)
-                     if cr._regions_changed(y, yn, q0[3], q1[3], p) else -1.0)
-            if theta <= 0.0:
-                continue
-            split = cr._split_step(y, y[:6], False, theta, tab, i, h[b, i], p, b)[0]
-            s0, pieces = 0.0, 0
-            for _ in range(cr._MAX_SPLITS):        # as crossing._split_step, counting
-                pieces += 1
-                s1 = s0 + theta * (1.0 - s0)
-                y = _rk4(y, (s1 - s0) * h[b, i], _quad(tab, i, b, s0),
-                         _quad(tab, i, b, 0.5 * (s0 + s1)), _quad(tab, i, b, s1), p)
-                s0, rem = s1, (1.0 - s1) * h[b, i]
-                qa, qe = _quad(tab, i, b, s0), _node(tab, i, 2, b)
-                yt = _rk4(y, rem, qa, _quad(tab, i, b, 0.5 * (s0 + 1.0)), qe, p)
-                theta = cr._first_crossing(y, yt, qa, qe, rem, p)
-                if theta < 0.0:
-                    break
-            if yt != split:
-                raise RuntimeError("the replay no longer follows crossing._split_step")
-            splits += 1
-            repeated += pieces > 1
+            if _cr._regions_changed(y, _rk4(y, h[b, i], q0, qm, q1, p), q0[3], q1[3], p):
+                yield b, s
+
+
+def split_statistics(model, omegas, batch=4, periods=10):
+    """Split steps per period and trajectory, and the fraction that split more than once:
+    the scalar kernel's crossing test and split loop (:mod:`geardyn.dynamics.crossing`)
+    replayed step by step on recorded trajectories."""
+    tab, h, par, traj = _recorded(model, omegas, batch, periods)
+    splits, repeated = 0, 0
+    for b, s in _flagged_steps(tab, h, par, traj):
+        p, i, y = tuple(par[b]), s % h.shape[1], tuple(traj[b, s])
+        q0, qm, q1 = _node(tab, i, 0, b), _node(tab, i, 1, b), _node(tab, i, 2, b)
+        yn = _rk4(y, h[b, i], q0, qm, q1, p)
+        theta = _cr._first_crossing(y, yn, q0, q1, h[b, i], p)
+        if theta <= 0.0:
+            continue
+        split = _cr._split_step(y, y[:6], False, theta, tab, i, h[b, i], p, b)[0]
+        s0, pieces = 0.0, 0
+        for _ in range(_cr._MAX_SPLITS):        # as crossing._split_step, counting
+            pieces += 1
+            s1 = s0 + theta * (1.0 - s0)
+            y = _rk4(y, (s1 - s0) * h[b, i], _quad(tab, i, b, s0),
+                     _quad(tab, i, b, 0.5 * (s0 + s1)), _quad(tab, i, b, s1), p)
+            s0, rem = s1, (1.0 - s1) * h[b, i]
+            qa, qe = _quad(tab, i, b, s0), _node(tab, i, 2, b)
+            yt = _rk4(y, rem, qa, _quad(tab, i, b, 0.5 * (s0 + 1.0)), qe, p)
+            theta = _cr._first_crossing(y, yt, qa, qe, rem, p)
+            if theta < 0.0:
+                break
+        if yt != split:
+            raise RuntimeError("the replay no longer follows crossing._split_step")
+        splits += 1
+        repeated += pieces > 1
     return splits / (batch * periods), repeated / max(splits, 1)
 
 
@@ -128,16 +145,67 @@ def crossing_costs(model):
     """Item 7: per Ω range, the SIMD kernel with crossing location on and off (64
     trajectories, 1 thread, CPU) and :func:`split_statistics`."""
     out = {}
-    for omegas in ((2.2, 2.5), (0.8, 1.0), (1.4, 1.6)):
+    for omegas in ((2.2, 2.5), (0.8, 1.0), (1.4, 1.6), (0.5, 3.5)):
         row = {f"{'on' if loc else 'off'}{' + tangent' if tan else ''}":
                kernel_ns_per_step(model, 64, 40, lyapunov=tan, simd=True, cpu=True,
                                   omegas=omegas, locate=loc, settle=50)
                for loc in (True, False) for tan in (False, True)}
         row["split_steps_per_period"], row["split_again"] = split_statistics(model, omegas)
+        # what location adds to a step (the gate pass included), per split step
+        for tan in ("", " + tangent"):
+            row[f"ns per split{tan}"] = ((row[f"on{tan}"] - row[f"off{tan}"]) * 256
+                                         / row["split_steps_per_period"])
         out[f"omega {omegas[0]}-{omegas[1]}"] = row
         print(f"Ω {omegas[0]}–{omegas[1]}: " + "  ".join(
-            f"{k} {v:.1f}" if "split" not in k else f"{k} {v:.2f}" for k, v in row.items()),
-            flush=True)
+            f"{k} {v:.2f}" if k.startswith("split") else f"{k} {v:.0f}" if "per split" in k
+            else f"{k} {v:.1f}" for k, v in row.items()), flush=True)
+    out["anatomy"] = split_anatomy(model)
+    print("one split step, scalar, ns per call (chained): " + ", ".join(
+        f"{k} {v:.0f}" for k, v in out["anatomy"].items()), flush=True)
+    return out
+
+
+@nb.njit
+def _anatomy_loop(traj, tab, h, par, cases, what, reps):
+    """``reps`` passes over the recorded steps ``cases`` (trajectory, step) that cross:
+    what = 0 the RK4 step, 1 + the crossing's location, 2 + the split step, 3 one
+    coefficient quadratic; each call's input depends on the previous result (latency)."""
+    acc = 0.0
+    for _ in range(reps):
+        for c in range(cases.shape[0]):
+            b, s = cases[c, 0], cases[c, 1]
+            i = s % h.shape[1]
+            p = _params(par, b)
+            y = (traj[b, s, 0] + acc * 1e-300, traj[b, s, 1], traj[b, s, 2], traj[b, s, 3],
+                 traj[b, s, 4], traj[b, s, 5], traj[b, s, 6], traj[b, s, 7], traj[b, s, 8],
+                 traj[b, s, 9])
+            q0, qm, q1 = _node(tab, i, 0, b), _node(tab, i, 1, b), _node(tab, i, 2, b)
+            if what == 3:
+                acc += _quad(tab, i, b, 0.3 + acc * 1e-300)[0]
+                continue
+            yn = _rk4(y, h[b, i], q0, qm, q1, p)
+            if what >= 1:
+                theta = _cr._first_crossing(y, yn, q0, q1, h[b, i], p)
+                if what == 2 and theta > 0.0:
+                    yn = _cr._split_step(y, y[:6], False, theta, tab, i, h[b, i], p, b)[0]
+                acc += theta
+            acc += yn[0]
+    return acc
+
+
+def split_anatomy(model, omegas=(0.5, 3.5), batch=16, periods=10, reps=50):
+    """Scalar ns per call on the steps of recorded fig09-range trajectories that the gate
+    flags: the RK4 step alone, with the crossing located (``crossing._first_crossing``),
+    with the split step (``crossing._split_step``), and one coefficient quadratic
+    (``rhs._quad``); the differences are what the location and the pieces cost."""
+    tab, h, par, traj = _recorded(model, omegas, batch, periods)
+    cases = np.array(list(_flagged_steps(tab, h, par, traj)), dtype=np.int64)
+    out = {"flagged steps": float(len(cases))}
+    for what, name in enumerate(("RK4 step", "+ location", "+ split step", "quadratic")):
+        _anatomy_loop(traj, tab, h, par, cases, what, 1)
+        dt = min(_cpu_seconds(lambda: _anatomy_loop(traj, tab, h, par, cases, what, reps))
+                 for _ in range(5))
+        out[name] = dt / (reps * len(cases)) * 1e9
     return out
 
 

@@ -1,6 +1,8 @@
 """The stage contract (geardyn.stage): declarations, import-closure code digests, inputs."""
 
 import shutil
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -10,7 +12,8 @@ from geardyn.config import load_config, schema_leaves
 from geardyn.dynamics.stage import SWEEP_CHUNK, TRAJECTORY
 
 PKG = Path(st.__file__).resolve().parent
-TEST_CONFIG = Path(__file__).resolve().parents[1] / "config" / "test.yaml"
+ROOT = Path(__file__).resolve().parents[1]
+TEST_CONFIG = ROOT / "config" / "test.yaml"
 
 
 def _rel(files):
@@ -117,3 +120,32 @@ def test_a_variant_slice_holds_that_variant_and_the_study_sweeps_only():
                       ["model_variants.variants.bad=[friction.model=nonsense]"])
     with pytest.raises(ConfigError, match="friction.model"):
         MODEL_VARIANT.config(bad, variant="bad")
+
+
+def test_a_process_ended_without_shutdown_collections_still_runs_its_exit_handlers(tmp_path):
+    """``skip_exit_collection`` (the last act of every job and of the ``geardyn`` process)
+    freezes the heap so that interpreter shutdown does not traverse it; what a job needs
+    at exit must still happen: atexit handlers run, buffered output reaches its file and
+    the exit status is kept."""
+    marker, out = tmp_path / "atexit.txt", tmp_path / "out.txt"
+    code = (
+        "import atexit, gc, sys\n"
+        "from geardyn.stage import skip_exit_collection\n"
+        f"atexit.register(lambda: open({str(marker)!r}, 'w').write('ran'))\n"
+        f"fh = open({str(out)!r}, 'w'); fh.write('buffered')\n"
+        "cycle = [[]]; cycle[0].append(cycle)\n"
+        "skip_exit_collection()\n"
+        "assert gc.get_freeze_count() > 1000 and len(gc.get_objects()) < 100\n"
+        "print('done'); sys.exit(3)\n")
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert proc.returncode == 3, proc.stderr
+    assert proc.stdout == "done\n"
+    assert marker.read_text() == "ran"
+    assert out.read_text() == "buffered"
+
+
+def test_the_geardyn_command_is_the_process_entry_and_tests_call_main():
+    import tomllib
+
+    scripts = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]["scripts"]
+    assert scripts == {"geardyn": "geardyn.cli:run"}

@@ -90,5 +90,15 @@ def main(argv: list[str] | None = None) -> int:
         return 0
 
 
+def run() -> int:
+    """The ``geardyn`` process (console script, ``python -m geardyn.cli``): :func:`main`,
+    then the end of the process without shutdown collections (tests call :func:`main`)."""
+    from .stage import skip_exit_collection
+
+    status = main()
+    skip_exit_collection()
+    return status
+
+
 if __name__ == "__main__":  # pragma: no cover
-    sys.exit(main())
+    sys.exit(run())

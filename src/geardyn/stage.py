@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import ast
 import hashlib
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable, Iterable, Mapping
@@ -209,13 +210,35 @@ def write_output(stage: Stage, output: str, value, outputs: Mapping[str, str], *
 
 def run_rule(stage: Stage, smk) -> Any:
     """The body of every stage's workflow script: the rule's config slice, inputs and
-    outputs into the stage's entry point, its log to the rule's log file."""
-    from .logs import log_to
-
-    with log_to(smk.log[0]) as log:
+    outputs into the stage's entry point, in :func:`workflow_job`."""
+    with workflow_job(smk.log[0]) as log:
         inputs = {k: (list(v) if not isinstance(v, str) else v) for k, v in smk.input.items()}
         return stage.run(smk.params.config, inputs, dict(smk.output.items()), log=log,
                          threads=smk.threads, **dict(smk.wildcards.items()))
+
+
+@contextmanager
+def workflow_job(log_path: str):
+    """The body of a workflow script (a stage's, through :func:`run_rule`, or a
+    figure's): logging to the rule's log file; once the body succeeded, the job's process
+    ends without shutdown collections (:func:`skip_exit_collection`)."""
+    from .logs import log_to
+
+    with log_to(log_path) as log:
+        yield log
+    skip_exit_collection()
+
+
+def skip_exit_collection() -> None:
+    """Spare a process that is about to end the garbage collections of interpreter
+    shutdown, which traverse the whole heap of numba, xarray and pandas (0.5–0.9 s of
+    every job: benchmarks/RESULTS.md, "Job path"): :func:`gc.freeze` moves every object to
+    the permanent generation, which collections skip.  Objects are still freed by
+    reference counting and atexit handlers still run; only cyclic garbage is left to the
+    operating system.  For a process's last act only, never in a long-lived process."""
+    import gc
+
+    gc.freeze()
 
 
 # ---- every stage -------------------------------------------------------------------------

@@ -1,8 +1,8 @@
 """Snakemake script of rule `fig03`: the W–M backlash for D = 1.1 … 1.9 (paper Fig. 3)."""
 
-import geardyn.logs
 from geardyn.io import read_dataset
 from geardyn.plotting.fig03 import plot_fig03
+from geardyn.stage import workflow_job
 
-with geardyn.logs.log_to(snakemake.log[0]):  # noqa: F821 - injected by Snakemake
+with workflow_job(snakemake.log[0]):  # noqa: F821 - injected by Snakemake
     plot_fig03(read_dataset(snakemake.input[0]), snakemake.params.figures, snakemake.output)  # noqa: F821

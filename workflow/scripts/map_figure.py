@@ -1,8 +1,8 @@
 """Draw one map figure (rules map_figure_<map>)."""
 from geardyn.io import read_dataset
-from geardyn.logs import log_to
 from geardyn.plotting.maps import plot_map
+from geardyn.stage import workflow_job
 
-with log_to(snakemake.log[0]):  # noqa: F821 - injected by Snakemake
+with workflow_job(snakemake.log[0]):  # noqa: F821 - injected by Snakemake
     plot_map(read_dataset(snakemake.input[0]), snakemake.params.sweeps,  # noqa: F821
              snakemake.params.figures, [snakemake.output.pdf, snakemake.output.png])  # noqa: F821
