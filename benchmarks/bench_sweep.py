@@ -106,8 +106,9 @@ def _phases_child(argv: list[str]) -> int:
                 spent[_phase] = spent.get(_phase, 0.0) + time.perf_counter() - t
         setattr(owner, attr, timed)
     t = time.perf_counter()
+    sys.argv = ["geardyn", *argv]
     try:
-        code = cli.main(argv)
+        code = cli.run()   # as the job: main, then the end without shutdown collections
     except SystemExit as exc:
         code = exc.code
     main = time.perf_counter() - t
