@@ -97,15 +97,17 @@ def _recorded(model, omegas, batch, periods):
 
 
 def _flagged_steps(tab, h, par, traj):
-    """(trajectory, step) of every recorded step that the kernel's region gate flags."""
+    """(trajectory, step, the step's unsplit RK4 result) of every recorded step that the
+    kernel's region gate flags."""
     for b in range(traj.shape[0]):
         p = tuple(par[b])
         for s in range(traj.shape[1] - 1):
             i = s % h.shape[1]
             y = tuple(traj[b, s])
             q0, qm, q1 = _node(tab, i, 0, b), _node(tab, i, 1, b), _node(tab, i, 2, b)
-            if _cr._regions_changed(y, _rk4(y, h[b, i], q0, qm, q1, p), q0[3], q1[3], p):
-                yield b, s
+            yn = _rk4(y, h[b, i], q0, qm, q1, p)
+            if _cr._regions_changed(y, yn, q0[3], q1[3], p):
+                yield b, s, yn
 
 
 def split_statistics(model, omegas, batch=4, periods=10):
@@ -114,10 +116,9 @@ def split_statistics(model, omegas, batch=4, periods=10):
     replayed step by step on recorded trajectories."""
     tab, h, par, traj = _recorded(model, omegas, batch, periods)
     splits, repeated = 0, 0
-    for b, s in _flagged_steps(tab, h, par, traj):
+    for b, s, yn in _flagged_steps(tab, h, par, traj):
         p, i, y = tuple(par[b]), s % h.shape[1], tuple(traj[b, s])
-        q0, qm, q1 = _node(tab, i, 0, b), _node(tab, i, 1, b), _node(tab, i, 2, b)
-        yn = _rk4(y, h[b, i], q0, qm, q1, p)
+        q0, q1 = _node(tab, i, 0, b), _node(tab, i, 2, b)
         theta = _cr._first_crossing(y, yn, q0, q1, h[b, i], p)
         if theta <= 0.0:
             continue
@@ -199,7 +200,8 @@ def split_anatomy(model, omegas=(0.5, 3.5), batch=16, periods=10, reps=50):
     with the split step (``crossing._split_step``), and one coefficient quadratic
     (``rhs._quad``); the differences are what the location and the pieces cost."""
     tab, h, par, traj = _recorded(model, omegas, batch, periods)
-    cases = np.array(list(_flagged_steps(tab, h, par, traj)), dtype=np.int64)
+    cases = np.array([(b, s) for b, s, _ in _flagged_steps(tab, h, par, traj)],
+                     dtype=np.int64)
     out = {"flagged steps": float(len(cases))}
     for what, name in enumerate(("RK4 step", "+ location", "+ split step", "quadratic")):
         _anatomy_loop(traj, tab, h, par, cases, what, 1)

@@ -165,6 +165,8 @@ def _compare(a: Path, b: Path) -> tuple[bool, float]:
 
 
 def main() -> int:
+    if len(sys.argv) > 1 and sys.argv[1] == "--phases-child":   # the job of --phases
+        return _phases_child(sys.argv[2:])
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--before", type=Path, help="src/ of the previous implementation")
     ap.add_argument("--repeat", type=int, default=2)
@@ -173,8 +175,6 @@ def main() -> int:
                     help="also this tree with crossing location off (no split steps)")
     ap.add_argument("--phases", action="store_true",
                     help="also one run of this tree split by phase inside the job")
-    if len(sys.argv) > 1 and sys.argv[1] == "--phases-child":
-        return _phases_child(sys.argv[2:])
     args = ap.parse_args()
     here = REPO / "src"
     this = [f"sweeps.{SWEEP}.chunks=1", f"sweeps.{SWEEP}.chains=8"]
