@@ -27,7 +27,7 @@ from geardyn.config import load_config  # noqa: E402
 from geardyn.geometry import GearPair  # noqa: E402
 from geardyn.stiffness.contact import ContactLaw  # noqa: E402
 from geardyn.stiffness.ltca import MeshPositions, pair_compliance, solve_load_sharing  # noqa: E402
-from geardyn.stiffness.stage import compute_mesh_stiffness  # noqa: E402
+from geardyn.stiffness.mesh import compute_mesh_stiffness  # noqa: E402
 
 from harness import append_results, best  # noqa: E402
 

@@ -29,7 +29,7 @@ import numpy as np
 from geardyn.config import load_config
 from geardyn.dynamics.parameters import GearModel
 from geardyn.dynamics.simulate import Integrator
-from geardyn.dynamics.tables import build_tables
+from geardyn.dynamics.phase_tables import build_tables
 from geardyn.io import read_dataset
 
 config = load_config(sys.argv[1])

@@ -17,7 +17,7 @@ from .precompile import PARTS
 
 # The stage packages whose cli.py contributes commands, in the order of the help text.
 COMMAND_PACKAGES = ("dynamics", "analysis", "stiffness", "friction", "backlash", "archive",
-                    "continuation", "maps", "calibration")
+                    "continuation", "maps", "calibration", "model_variants")
 
 
 class _Parser(argparse.ArgumentParser):
@@ -93,7 +93,7 @@ def main(argv: list[str] | None = None) -> int:
 def run() -> int:
     """The ``geardyn`` process (console script, ``python -m geardyn.cli``): :func:`main`,
     then the end of the process without shutdown collections (tests call :func:`main`)."""
-    from .stage import skip_exit_collection
+    from .jobs import skip_exit_collection
 
     status = main()
     skip_exit_collection()

@@ -1,6 +1,6 @@
 """The pieces every stage's ``cli.py`` builds its commands from.
 
-Kept apart from :mod:`geardyn.stage`, which every stage imports: editing how the command
+Outside every stage's import closure (the digest rule, :mod:`geardyn.stage`): editing how the command
 line parses or prints changes no stage's code digest, so it reruns no job.
 """
 
@@ -14,7 +14,8 @@ from pathlib import Path
 from typing import Any, Mapping
 
 from .errors import ConfigError
-from .stage import Stage, all_stages, open_input
+from .jobs import open_input
+from .stage import Stage, all_stages
 
 
 def add_command(sub, name: str, help: str, description: str | None = None):

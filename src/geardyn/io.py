@@ -327,11 +327,6 @@ def write_dataset(ds: xr.Dataset, path: str | Path, *, title: str,
     return path
 
 
-def read_named(inputs, *names: str) -> tuple:
-    """The datasets of the named entries of a Snakemake ``input`` (None where absent)."""
-    return tuple(read_dataset(inputs[n]) if n in inputs.keys() else None for n in names)
-
-
 def read_dataset(path: str | Path) -> xr.Dataset:
     """Open a geardyn dataset fully into memory (the file is closed on return).
 

@@ -7,26 +7,32 @@ A stage (``geardyn/<stage>/stage.py``) declares, in one :class:`Stage`:
 * ``inputs`` — the upstream datasets it reads for a given config (names of other
   stages' outputs);
 * ``outputs`` — each output's path under ``results/{run}`` and its dataset title;
-* ``modules`` — the geardyn modules that compute it; the code digest is their import
-  closure (:func:`import_closure`), computed from the source, never listed by hand;
-* ``run(config, inputs, outputs, **options)`` — the one entry point, called by the
-  workflow script (:func:`run_rule`) and by the stage's ``cli.py`` (built from
-  :mod:`geardyn.commands`, which no stage's code digest includes).
+* ``entry`` — ``"geardyn.<module>:<function>"``, the one entry point
+  ``function(config, inputs, outputs, **options)``, called through :meth:`Stage.run` by
+  the workflow script (:func:`geardyn.jobs.run_rule`) and by the stage's ``cli.py``.
 
-``workflow/rules/common.smk`` derives every rule's params, code digest and inputs from
-these declarations; docs/architecture.md has the recipe for a new stage.
+**The digest rule.** A stage's code digest (a rule's ``params.code``) is the SHA-256 of
+the source files in the import closure of the entry's module — every ``geardyn`` import,
+function-level ones included, ``if TYPE_CHECKING:`` blocks excluded, with the parent
+packages an import executes — and of the output titles.  So editing any code that runs
+for a stage reruns it, and editing code that does not (CLI helpers, figures, another
+stage's entry) reruns nothing.  A rule's ``params.config`` is canonical
+(:func:`geardyn.schema.canonical`: keys sorted, ``number`` keys floats), so a config with
+the same values in another order or spelling reruns nothing either.
+
+Declarations are parse-safe: a ``stage.py`` imports only this module and the config
+slices (:mod:`geardyn.dynamics.slices`), never the code it runs, so the Snakefile's parse
+imports no science.  docs/architecture.md has the recipe for a new stage.
 """
 
 from __future__ import annotations
 
 import ast
 import hashlib
-from contextlib import contextmanager
+import importlib
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable, Iterable, Mapping
-
-from .errors import DatasetError, GeardynError
 
 PACKAGE = "geardyn"
 PACKAGE_DIR = Path(__file__).resolve().parent
@@ -51,29 +57,57 @@ class Stage:
 
     name: str
     sections: tuple[str, ...]
-    modules: tuple[str, ...]
     outputs: Mapping[str, Output]
-    run: Callable[..., Any]
+    entry: str
     inputs: Callable[[Mapping], tuple[str, ...]] = _no_inputs
     select: Callable[..., dict] | None = None
     help: str = ""
 
+    def __post_init__(self):
+        module, _, function = self.entry.partition(":")
+        if not function or not (module == PACKAGE or module.startswith(PACKAGE + ".")):
+            raise ValueError(f"stage {self.name}: entry {self.entry!r}; allowed: "
+                             "'geardyn.<module>:<function>'")
+
+    @property
+    def module(self) -> str:
+        """The dotted name of the module that holds the entry point."""
+        return self.entry.partition(":")[0]
+
+    def function(self) -> Callable[..., Any]:
+        """The entry point, imported on first use (a declaration imports no science)."""
+        module, _, name = self.entry.partition(":")
+        return getattr(importlib.import_module(module), name)
+
+    def run(self, config: Mapping, inputs: Mapping, outputs: Mapping, **options) -> Any:
+        """Run the stage: ``outputs`` maps output names to paths (absent: not written);
+        the entry point receives them with the declared titles
+        (:class:`geardyn.jobs.StageOutputs`)."""
+        from .jobs import StageOutputs
+
+        titles = {k: o.title for k, o in self.outputs.items()}
+        return self.function()(config, inputs, StageOutputs(outputs, titles), **options)
+
     def config(self, config: Mapping, **wildcards) -> dict:
         """The config slice this stage's result depends on (a rule's ``params.config``):
-        the declared sections as plain builtins, narrowed by ``select`` if declared."""
-        from .config import subtree
+        the declared sections, narrowed by ``select`` if declared, in canonical form."""
+        from .schema import canonical, subtree
 
         if self.select is not None:
-            return self.select(config, **wildcards)
+            return canonical(self.select(config, **wildcards))
         return subtree(config, *self.sections)
 
     def title(self, output: str, **fields) -> str:
         return self.outputs[output].title.format(**fields)
 
+    def code_files(self, package_dir: Path | None = None) -> list[Path]:
+        """The source files the stage's digest covers (the digest rule)."""
+        return import_closure([self.module], package_dir)
+
     def code_digest(self, package_dir: Path | None = None) -> str:
-        """SHA-256 (16 hex digits) of the source files in the import closure of
-        ``modules``: editing that code, and only that code, reruns the stage."""
-        return files_digest(import_closure(self.modules, package_dir), package_dir)
+        """SHA-256 (16 hex digits) of :meth:`code_files` and of the output titles."""
+        titles = "\n".join(f"{k}={o.title}" for k, o in sorted(self.outputs.items()))
+        return files_digest(self.code_files(package_dir), package_dir, extra=titles)
 
 
 # ---- code digests from the import graph --------------------------------------------------
@@ -92,8 +126,9 @@ def _module_file(name: str, root: Path) -> Path | None:
 _IMPORTS: dict[tuple, frozenset[str]] = {}
 
 
-def _imports(name: str, path: Path) -> set[str]:
-    """geardyn modules imported anywhere in one module (function-level imports too)."""
+def module_imports(name: str, path: Path) -> set[str]:
+    """geardyn modules imported anywhere in one module (function-level imports too,
+    ``if TYPE_CHECKING:`` blocks not: they never run)."""
     st = path.stat()
     key = (name, str(path), st.st_mtime_ns, st.st_size)
     if key not in _IMPORTS:
@@ -101,11 +136,30 @@ def _imports(name: str, path: Path) -> set[str]:
     return set(_IMPORTS[key])
 
 
+def _is_type_checking(node: ast.AST) -> bool:
+    test = getattr(node, "test", None)
+    return isinstance(node, ast.If) and (
+        (isinstance(test, ast.Name) and test.id == "TYPE_CHECKING")
+        or (isinstance(test, ast.Attribute) and test.attr == "TYPE_CHECKING"))
+
+
+def _walk(node: ast.AST):
+    """:func:`ast.walk` without the bodies of ``if TYPE_CHECKING:``."""
+    todo = [node]
+    while todo:
+        node = todo.pop()
+        yield node
+        if _is_type_checking(node):
+            todo.extend(node.orelse)
+        else:
+            todo.extend(ast.iter_child_nodes(node))
+
+
 def _parse_imports(name: str, path: Path) -> set[str]:
     is_package = path.name == "__init__.py"
     here = name.split(".") if is_package else name.split(".")[:-1]
     found: set[str] = set()
-    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"), str(path))):
+    for node in _walk(ast.parse(path.read_text(encoding="utf-8"), str(path))):
         if isinstance(node, ast.Import):
             found.update(a.name for a in node.names)
         elif isinstance(node, ast.ImportFrom):
@@ -118,6 +172,13 @@ def _parse_imports(name: str, path: Path) -> set[str]:
             # ``from pkg import sub`` may name a submodule
             found.update(f"{mod}.{a.name}" for a in node.names)
     return {m for m in found if m == PACKAGE or m.startswith(PACKAGE + ".")}
+
+
+def module_name(path: Path, package_dir: Path | None = None) -> str:
+    """The dotted name of a source file of the package."""
+    rel = Path(path).relative_to(Path(package_dir or PACKAGE_DIR)).with_suffix("")
+    parts = [PACKAGE, *rel.parts]
+    return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
 
 
 def import_closure(modules: Iterable[str], package_dir: Path | None = None) -> list[Path]:
@@ -140,16 +201,17 @@ def import_closure(modules: Iterable[str], package_dir: Path | None = None) -> l
             continue
         files.add(path)
         parent = name.rpartition(".")[0]
-        todo.extend(([parent] if parent else []) + sorted(_imports(name, path)))
+        todo.extend(([parent] if parent else []) + sorted(module_imports(name, path)))
     return sorted(files)
 
 
-def files_digest(files: Iterable[Path], package_dir: Path | None = None) -> str:
+def files_digest(files: Iterable[Path], package_dir: Path | None = None, extra: str = "") -> str:
     root = Path(package_dir or PACKAGE_DIR)
     h = hashlib.sha256()
     for f in sorted(files):
         h.update(Path(f).relative_to(root).as_posix().encode())
         h.update(Path(f).read_bytes())
+    h.update(extra.encode())
     return h.hexdigest()[:16]
 
 
@@ -159,96 +221,14 @@ def module_digest(*modules: str, package_dir: Path | None = None) -> str:
     return files_digest(import_closure(modules, package_dir), package_dir)
 
 
-# ---- reading inputs, writing outputs ------------------------------------------------------
-def open_input(path: str | Path, what: str):
-    """Read one input dataset; a missing or unreadable file is a one-line error."""
-    from .io import read_dataset
-
-    if not isinstance(path, (str, Path)):   # already a dataset (the CLI chains stages)
-        return path
-    p = Path(path)
-    if not p.is_file():
-        raise GeardynError(f"{what} {p}: no such file; allowed: a NetCDF dataset written by "
-                           "geardyn")
-    try:
-        return read_dataset(p)
-    except DatasetError as exc:   # names the file and what to do already
-        raise DatasetError(f"{what}: {exc}") from None
-    except (OSError, ValueError) as exc:
-        raise GeardynError(f"{what} {p}: not a readable NetCDF dataset ({exc}); rebuild it or "
-                           "remove it") from None
-
-
-def open_inputs(inputs: Mapping[str, Any], *names: str) -> tuple:
-    """The named input datasets (None where absent; a list for a list of files)."""
-    def one(name):
-        value = inputs.get(name)
-        if value is None:
-            return None
-        if isinstance(value, (list, tuple)):
-            return [open_input(v, name) for v in value]
-        return open_input(value, name)
-
-    return tuple(one(n) for n in names)
-
-
-def write_output(stage: Stage, output: str, value, outputs: Mapping[str, str], *,
-                 config: Mapping, solver: Mapping | None = None, **fields) -> None:
-    """Write one result to ``outputs[output]`` if a path is given: a dataset with the
-    declared title and its config as provenance, or text as it is."""
-    path = outputs.get(output)
-    if not path:
-        return
-    if isinstance(value, str):
-        Path(path).write_text(value, encoding="utf-8")
-        return
-    from .io import write_dataset
-
-    write_dataset(value, path, title=stage.title(output, **fields), config=config,
-                  solver=solver)
-
-
-def run_rule(stage: Stage, smk) -> Any:
-    """The body of every stage's workflow script: the rule's config slice, inputs and
-    outputs into the stage's entry point, in :func:`workflow_job`."""
-    with workflow_job(smk.log[0]) as log:
-        inputs = {k: (list(v) if not isinstance(v, str) else v) for k, v in smk.input.items()}
-        return stage.run(smk.params.config, inputs, dict(smk.output.items()), log=log,
-                         threads=smk.threads, **dict(smk.wildcards.items()))
-
-
-@contextmanager
-def workflow_job(log_path: str):
-    """The body of a workflow script (a stage's, through :func:`run_rule`, or a
-    figure's): logging to the rule's log file; once the body succeeded, the job's process
-    ends without shutdown collections (:func:`skip_exit_collection`)."""
-    from .logs import log_to
-
-    with log_to(log_path) as log:
-        yield log
-    skip_exit_collection()
-
-
-def skip_exit_collection() -> None:
-    """Spare a process that is about to end the garbage collections of interpreter
-    shutdown, which traverse the whole heap of numba, xarray and pandas (0.5–0.9 s of
-    every job: benchmarks/RESULTS.md, "Job path"): :func:`gc.freeze` moves every object to
-    the permanent generation, which collections skip.  Objects are still freed by
-    reference counting and atexit handlers still run; only cyclic garbage is left to the
-    operating system.  For a process's last act only, never in a long-lived process."""
-    import gc
-
-    gc.freeze()
-
-
 # ---- every stage -------------------------------------------------------------------------
-STAGE_PACKAGES = ("stiffness", "friction", "backlash", "dynamics", "analysis", "archive",
-                  "continuation", "maps", "calibration")
-"""The stage packages; each ``geardyn.<name>.stage`` lists its stages in ``STAGES``."""
+def stage_packages(package_dir: Path | None = None) -> tuple[str, ...]:
+    """The stage packages: every subpackage with a ``stage.py`` (it lists its stages in
+    ``STAGES``), found on disk, never listed by hand."""
+    root = Path(package_dir or PACKAGE_DIR)
+    return tuple(sorted(p.parent.name for p in root.glob("*/stage.py")))
 
 
 def all_stages() -> list[Stage]:
-    import importlib
-
-    return [s for p in STAGE_PACKAGES
+    return [s for p in stage_packages()
             for s in importlib.import_module(f"{PACKAGE}.{p}.stage").STAGES]

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from geardyn.analysis import sweep_indicators
+from geardyn.analysis.indicators import sweep_indicators
 from geardyn.analysis.agreement import agreement_summary
 from geardyn.analysis.reference_systems import logistic_orbit
 

@@ -14,8 +14,9 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from geardyn.analysis import (agreement_fraction, analyse_poincare, largest_lyapunov,
-                              lyapunov_spectrum, regime_intervals)
+from geardyn.analysis.regimes import agreement_fraction, regime_intervals
+from geardyn.analysis.indicators import analyse_poincare
+from geardyn.analysis.lyapunov import largest_lyapunov, lyapunov_spectrum
 from geardyn.analysis.reference_systems import DeadZoneOscillator
 
 ZETA = 0.05

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from geardyn.analysis import analyse_poincare
+from geardyn.analysis.indicators import analyse_poincare
 from geardyn.analysis.periodicity import band_period
 from geardyn.analysis.reference_systems import logistic_orbit, standard_map_orbit
 from geardyn.analysis.zero_one import band_residual, band_zero_one_test, zero_one_test
@@ -120,7 +120,7 @@ def test_the_agreement_decision_equals_the_full_indicators(r, lle, n):
 def test_the_decision_with_k_between_or_at_the_thresholds(low, high):
     # A period-7 skeleton at N = 200 reads K = 0.71 (test above): between the default
     # thresholds, at them with equal thresholds, and a diverged record (always agrees)
-    from geardyn.analysis import AnalysisSettings
+    from geardyn.analysis.indicators import AnalysisSettings
 
     x = SKELETON[np.arange(N) % 7] + 0.05 * (logistic_orbit(4.0, 0.3, N) - 0.5)
     settings = AnalysisSettings(k01_low=low, k01_high=high)

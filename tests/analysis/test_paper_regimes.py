@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from geardyn.analysis import CHAOTIC, QUASI_PERIODIC
+from geardyn.analysis.regimes import CHAOTIC, QUASI_PERIODIC
 from geardyn.analysis.paper_regimes import (PAPER_STATEMENTS, coexistence_intervals,
                                             comparison_rows, paper_regimes, paper_statements)
 

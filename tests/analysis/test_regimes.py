@@ -3,10 +3,8 @@
 import numpy as np
 import pytest
 
-from geardyn.analysis import (CHAOTIC, DIVERGED, FLAG_MEANINGS, FLAG_VALUES, QUASI_PERIODIC,
-                              UNDETERMINED, AnalysisSettings, agreement_fraction,
-                              analyse_poincare, classify, classify_many, indicator_dataset,
-                              intervals_rows, label, regime_intervals)
+from geardyn.analysis.regimes import CHAOTIC, DIVERGED, FLAG_MEANINGS, FLAG_VALUES, QUASI_PERIODIC, UNDETERMINED, agreement_fraction, classify, classify_many, intervals_rows, label, regime_intervals
+from geardyn.analysis.indicators import AnalysisSettings, analyse_poincare, indicator_dataset
 from geardyn.analysis.reference_systems import logistic_orbit
 
 

@@ -6,8 +6,10 @@ import csv
 import numpy as np
 import xarray as xr
 
-from geardyn.analysis import (CHAOTIC, paper_rows, regimes_rows, sweep_indicators,
-                              write_csv)
+from geardyn.analysis.regimes import CHAOTIC
+from geardyn.analysis.tables import paper_rows, regimes_rows
+from geardyn.jobs import write_csv
+from geardyn.analysis.indicators import sweep_indicators
 from geardyn.analysis.reference_systems import logistic_orbit
 from geardyn.io import read_dataset, write_dataset
 
@@ -83,7 +85,7 @@ def test_sweep_indicators_tables_and_cf(tmp_path):
 
 
 def test_disagreement_rows_list_every_disagreeing_value():
-    from geardyn.analysis import disagreement_rows
+    from geardyn.analysis.tables import disagreement_rows
 
     ds = synthetic_sweep()
     # λ1 per value: contracting on the periodic values, expanding on the logistic chaos,

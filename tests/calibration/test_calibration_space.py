@@ -13,7 +13,7 @@ from geardyn.calibration.design import design, design_overrides
 from geardyn.calibration.space import (Parameter, apply, check_space, parameters,
                                        point_overrides)
 from geardyn.config import load_config
-from geardyn.dynamics.sweep import point
+from geardyn.dynamics.trajectory import point
 from geardyn.errors import ConfigError
 
 

@@ -18,10 +18,10 @@ import pytest
 from scipy.integrate import solve_ivp
 
 from geardyn.config import load_config
-from geardyn.dynamics import variants
+from geardyn.dynamics import friction_models as variants
 from geardyn.dynamics.reference import dead_zone
 from geardyn.dynamics.simulate import Integrator
-from geardyn.dynamics.tables import (PAIR_ARM, PAIR_LOAD_FRICTION, PAIR_SLIDING, Q_ERROR_RATE,
+from geardyn.dynamics.phase_tables import (PAIR_ARM, PAIR_LOAD_FRICTION, PAIR_SLIDING, Q_ERROR_RATE,
                                      Q_PAIR, variant_quantities)
 from geardyn.errors import ConfigError
 

@@ -11,7 +11,7 @@ from geardyn.dynamics import kernel
 from geardyn.dynamics.parameters import SupportGroups
 from geardyn.dynamics.reference import ReferenceSolver
 from geardyn.dynamics.simulate import Integrator
-from geardyn.dynamics.tables import build_tables
+from geardyn.dynamics.phase_tables import build_tables
 from dataclasses import replace
 
 SOLVER = {"steps_per_period": 256, "locate_crossings": True, "divergence_bound": 1.0e5,

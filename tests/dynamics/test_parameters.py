@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from geardyn.dynamics.parameters import GearModel
-from geardyn.dynamics.tables import build_tables, friction_terms, load_shares, step_grid
+from geardyn.dynamics.phase_tables import build_tables, friction_terms, load_shares, step_grid
 
 
 def test_groups_match_hand_calculation(model):
@@ -90,7 +90,7 @@ def test_friction_dependent_stiffness_option():
     """dynamics.mesh_stiffness.friction_dependent: the LTCA stiffness at μ0 (Fig. 8b),
     linear in μ between the stage's coefficients; friction-free at μ0 = 0."""
     from geardyn.config import load_config
-    from geardyn.dynamics.tables import stiffness
+    from geardyn.dynamics.phase_tables import stiffness
     from geardyn.errors import ConfigError
 
     base = GearModel.from_config(load_config())

@@ -4,7 +4,7 @@ import dataclasses
 
 import numpy as np
 
-from geardyn.dynamics import tables
+from geardyn.dynamics import phase_tables as tables
 
 
 def _table_model(model, wave):

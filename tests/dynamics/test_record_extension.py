@@ -54,7 +54,7 @@ def test_agreeing_values_are_not_extended():
 
 def _weak_chaos_values(mus):
     """Models and stored-record results of the Fig. 13b point at several μ0 (paper config)."""
-    from geardyn.dynamics.sweep import point
+    from geardyn.dynamics.trajectory import point
 
     out = [point(load_config("config/config.yaml", WEAK_CHAOS + [f"friction.coefficient={mu}"]))
            for mu in mus]
@@ -66,7 +66,7 @@ def _weak_chaos_values(mus):
 
 
 def _extend(config, models, stacked, lengths):
-    from geardyn.analysis import AnalysisSettings
+    from geardyn.analysis.indicators import AnalysisSettings
     from geardyn.analysis.record_extension import analyse_values
 
     settings = AnalysisSettings.from_mapping({**config["analysis"], "extend_record": lengths})

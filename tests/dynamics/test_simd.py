@@ -146,7 +146,7 @@ def test_cached_kernel_code_goes_stale_with_any_kernel_source():
     # the drivers inline the right-hand side from other files; numba alone would keep
     # their cached code after an edit of rhs.py
     from geardyn.continuation import gear
-    from geardyn.dynamics import jit, variants
+    from geardyn.dynamics import friction_models as variants, jit
 
     for fn in (kernel.integrate_simd_block, variants._step, gear.poincare_monodromy):
         stamp = fn._cache._impl.locator.get_source_stamp()

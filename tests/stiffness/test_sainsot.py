@@ -10,7 +10,7 @@ from geardyn.config import load_config
 from geardyn.geometry import GearPair
 from geardyn.stiffness.potential_energy import (ToothProfile, load_line_arm,
                                                 sainsot_polynomial, tooth_compliance)
-from geardyn.stiffness.stage import compute_mesh_stiffness, summary
+from geardyn.stiffness.mesh import compute_mesh_stiffness, summary
 
 
 def _pair(*overrides):

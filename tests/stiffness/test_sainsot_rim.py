@@ -14,7 +14,7 @@ from geardyn.geometry import GearPair
 from geardyn.stiffness.potential_energy import (ToothProfile, annulus_torsion_compliance,
                                                 body_windup_compliance, load_line_arm,
                                                 tooth_compliance)
-from geardyn.stiffness.stage import compute_mesh_stiffness, summary
+from geardyn.stiffness.mesh import compute_mesh_stiffness, summary
 
 
 def _pair(*overrides):

@@ -11,7 +11,7 @@ from geardyn.config import load_config
 from geardyn.geometry import GearPair
 from geardyn.io import read_dataset, write_dataset
 from geardyn.stiffness import fourier
-from geardyn.stiffness.stage import compute_mesh_stiffness, summary
+from geardyn.stiffness.mesh import compute_mesh_stiffness, summary
 
 
 @pytest.fixture(scope="module")

@@ -11,7 +11,7 @@ import csv
 
 import pytest
 
-from geardyn.analysis import paper_regimes
+from geardyn.analysis.paper_regimes import paper_regimes
 from geardyn.io import config_of, read_dataset
 
 pytestmark = pytest.mark.workflow

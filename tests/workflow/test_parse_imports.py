@@ -11,14 +11,16 @@ import geardyn
 # what the Snakefile and workflow/rules/*.smk import, and what their parse-time checks call
 PARSE = """
 import sys
-from geardyn.config import workflow_config, subtree
+from geardyn.config import workflow_config
+from geardyn.schema import canonical, subtree
 from geardyn.stage import all_stages, module_digest
 from geardyn.calibration.space import check_space
 from geardyn.calibration.stage import point_name
 from geardyn.plotting.labels import scalars_label
 from geardyn.maps.grid import sweeps_in_plane, tiles
-import geardyn.dynamics.variant_study  # model_variants.smk validates every variant
-all_stages()
+import geardyn.model_variants.study  # model_variants.smk validates every variant
+for stage in all_stages():
+    stage.code_digest()
 print(" ".join(m for m in ("numba", "xarray", "scipy", "matplotlib") if m in sys.modules))
 """
 
@@ -38,18 +40,21 @@ def test_the_parse_imports_no_kernel_or_dataset_library():
 
 
 # what the jobs that integrate nothing import: assembly of sweeps and maps, tables,
-# figures, the archive (their run functions import these modules, no others of geardyn)
+# figures, the archive (their entry modules, and the helpers they call)
 NON_INTEGRATING_JOBS = """
 import sys
-from geardyn.analysis.stage import run_assemble_sweep, run_regimes
-from geardyn.continuation.stage import run_bifurcation_points
-from geardyn.maps.stage import run_assemble_map
-from geardyn.dynamics.stage import LABELS, solver_settings
+from geardyn.analysis.labelled import run_assemble_sweep, labelled
+from geardyn.analysis.tables import run_regimes
+from geardyn.continuation.tables import run_bifurcation_points
+from geardyn.maps.assemble import run_assemble_map
+from geardyn.archive.bundle import run_archive
+from geardyn.model_variants.table import run_model_variants_table
+from geardyn.calibration.report import run_report
+from geardyn.dynamics.slices import LABELS, solver_settings
 from geardyn.dynamics.sweep import assemble, by_parameter
 from geardyn.analysis.record_extension import with_indicators
-import geardyn.analysis.tables, geardyn.continuation.tables, geardyn.maps.assemble
-import geardyn.archive.bundle, geardyn.plotting.bifurcation, geardyn.plotting.panels
-import geardyn.plotting.maps
+import geardyn.plotting.bifurcation, geardyn.plotting.panels, geardyn.plotting.maps
+import geardyn.plotting.model_variants, geardyn.plotting.calibration
 solver_settings({"solver": {"steps_per_period": 256}})
 print("numba" if "numba" in sys.modules else "")
 """

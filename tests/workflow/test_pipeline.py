@@ -184,3 +184,106 @@ def test_cli_sweep_equals_the_workflow_dataset(reference_run, workflow_repo, tmp
     for name in cli.data_vars:
         a, b = cli[name].values, wf[name].values
         assert np.array_equal(a, b, equal_nan=a.dtype.kind == "f"), name
+
+
+# ---- the digest rule end to end: an edit reruns exactly the stages whose code it is ----
+INTEGRATIONS = {"sweep_chunk", "analyse_chunk", "trajectory", "continuation_sweep", "map_tile",
+                "model_variant", "calibration_point", "calibration_refine"}
+
+
+def _reasons(repo, configfile="config/test.yaml") -> dict[str, set[str]]:
+    """Rule -> the statuses (``params changed``, ``updated upstream``, ...) of its outputs
+    that Snakemake would update for ``all`` (``snakemake --summary``)."""
+    proc = subprocess.run([str(BIN / "snakemake"), "--summary", "all", "--cores", "1",
+                           "--configfile", configfile, "--config", "run=ref"], cwd=repo,
+                          capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    out = {}
+    for line in proc.stdout.splitlines():
+        cols = line.split("\t")
+        if len(cols) >= 6 and cols[0] != "output_file" and cols[-1] != "no update":
+            out.setdefault(cols[2], set()).add(cols[-2])
+    return out
+
+
+@pytest.fixture(scope="module")
+def rules_of_all(reference_run, workflow_repo) -> set[str]:
+    proc = subprocess.run([str(BIN / "snakemake"), "--summary", "all", "--cores", "1",
+                           "--configfile", "config/test.yaml", "--config", "run=ref"],
+                          cwd=workflow_repo, capture_output=True, text=True, timeout=300)
+    return {line.split("\t")[2] for line in proc.stdout.splitlines()[1:]
+            if len(line.split("\t")) >= 6}
+
+
+def _appended(path: Path, text: str):
+    original = path.read_text()
+    path.write_text(original + text)
+    return original
+
+
+@pytest.mark.parametrize("module", ["geardyn/analysis/tables.py",
+                                    "geardyn/continuation/tables.py",
+                                    "geardyn/analysis/record_extension.py"])
+def test_editing_a_stage_module_reruns_the_stages_that_run_it(reference_run, workflow_repo,
+                                                              rules_of_all, module):
+    """A comment appended to the file of a stage's entry point schedules, for changed
+    params (the code digest), exactly the stages whose import closure holds that file, and
+    besides them only what reads their products."""
+    from geardyn.stage import all_stages
+
+    path = workflow_repo / "src" / module
+    pkg = workflow_repo / "src" / "geardyn"
+    expected = {s.name for s in all_stages()
+                if path.resolve() in {f.resolve() for f in s.code_files(pkg)}} & rules_of_all
+    original = _appended(path, "\n# an edit of a stage's code\n")
+    try:
+        reasons = _reasons(workflow_repo)
+    finally:
+        path.write_text(original)
+    assert expected and {r for r, why in reasons.items() if "params changed" in why} == expected
+    downstream = {r for r in reasons if r not in expected}
+    assert all("params changed" not in reasons[r] for r in downstream), reasons
+    if module != "geardyn/analysis/record_extension.py":
+        assert not INTEGRATIONS & set(reasons), reasons
+
+
+@pytest.mark.parametrize("module", ["geardyn/commands.py", "geardyn/plotting/model_variants.py",
+                                    "geardyn/plotting/calibration.py",
+                                    "geardyn/plotting/bifurcation.py"])
+def test_editing_cli_or_figure_code_reruns_no_integration(reference_run, workflow_repo, module):
+    path = workflow_repo / "src" / module
+    original = _appended(path, "\n# an edit outside every integration\n")
+    try:
+        reasons = _reasons(workflow_repo)
+    finally:
+        path.write_text(original)
+    assert not INTEGRATIONS & set(reasons), reasons
+    if module == "geardyn/commands.py":
+        assert reasons == {}
+    if module == "geardyn/plotting/bifurcation.py":
+        assert set(reasons) == {"fig09", "fig11", "fig13"}
+
+
+def test_a_reordered_or_rewritten_config_reruns_nothing(reference_run, workflow_repo):
+    """Params are canonical: the solver keys in another order, and the whole config
+    rewritten by a tool that sorts keys and spells 0.0 as 0, schedule nothing."""
+    text = (workflow_repo / "config/test.yaml").read_text()
+    lines = text.splitlines()
+    start = lines.index("solver:")
+    body = [k for k in range(start + 1, len(lines)) if lines[k].startswith("  ")
+            and not lines[k].startswith("   ")]
+    a, b = body[0], body[1]
+    lines[a], lines[b] = lines[b], lines[a]
+    (workflow_repo / "config/reordered.yaml").write_text("\n".join(lines) + "\n")
+    assert _reasons(workflow_repo, "config/reordered.yaml") == {}
+
+    def respelled(value):   # 0.0 -> 0, 1.0 -> 1: the same number
+        if isinstance(value, dict):
+            return {k: respelled(v) for k, v in value.items()}
+        if isinstance(value, list):
+            return [respelled(v) for v in value]
+        return int(value) if isinstance(value, float) and value.is_integer() else value
+
+    cfg = yaml.safe_load(text)
+    (workflow_repo / "config/sorted.yaml").write_text(yaml.safe_dump(respelled(cfg), sort_keys=True))
+    assert _reasons(workflow_repo, "config/sorted.yaml") == {}

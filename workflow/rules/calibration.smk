@@ -88,9 +88,34 @@ if not CALIBRATION_SWEEPS_MISSING:
             "../scripts/calibration.py"
 
 
+    rule calibration_figure:
+        message:
+            "Calibration: the score landscape"
+        input:
+            design=CALIBRATION_DESIGN,
+            refinement=stage_output("calibration_refine", "refinement"),
+        output:
+            pdf=f"{OUT}/figures/calibration_landscape.pdf",
+            png=f"{OUT}/figures/calibration_landscape.png",
+        params:
+            config=stage_config("calibration"),
+            code=code_digest("geardyn.plotting.calibration"),
+        log:
+            log_path("calibration_figure"),
+        benchmark:
+            bench_path("calibration_figure"),
+        threads: 1
+        resources:
+            mem_mb=1000,
+            runtime=10,
+        script:
+            "../scripts/calibration_figure.py"
+
+
     rule calibration:
         input:
             rules.calibration_report.output,
+            rules.calibration_figure.output,
 
 else:
 

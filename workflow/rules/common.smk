@@ -2,7 +2,7 @@
 from pathlib import Path
 
 import geardyn
-from geardyn.config import subtree
+from geardyn.schema import canonical, declared_order, subtree
 from geardyn.stage import all_stages, module_digest
 
 RUN = config["run"]
@@ -24,7 +24,7 @@ def all_targets(wildcards):
 
 
 def section(*keys):
-    """Plain-builtin copy of the named config sections (a rule's narrow params)."""
+    """The named config sections in canonical form (a rule's narrow params: keys sorted)."""
     return subtree(config, *keys)
 
 
@@ -43,7 +43,7 @@ def stage_config(name):
 
 
 def stage_code(name):
-    """Digest of the source in the import closure of the stage's modules."""
+    """The stage's code digest: its entry module's import closure (geardyn.stage)."""
     return STAGES[name].code_digest(PACKAGE_DIR)
 
 
@@ -87,8 +87,9 @@ def bench_path(name):
 
 
 # ---- dynamics ---------------------------------------------------------------------
-SWEEPS = config["sweeps"]
-CASES = config["cases"]
+# in sorted order, as in the canonical params: a product never depends on how the file orders them
+SWEEPS = dict(sorted(config["sweeps"].items()))
+CASES = dict(sorted(config["cases"].items()))
 
 
 def chunk_files(name, kind="chunk"):

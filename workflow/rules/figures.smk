@@ -23,7 +23,7 @@ for _fig in ("fig09", "fig11", "fig13"):
             panels=[SWEEPS[n]["panel"] for n in _names],
             # for the caption (workflow/report/<fig>.rst): each panel's fixed values
             titles=[scalars_label(SWEEPS[n]["set"], skip=SWEEPS[n]["parameter"]) for n in _names],
-            figures=config["figures"],
+            figures=section("figures")["figures"],
             code=code_digest("geardyn.plotting.bifurcation"),
         log:
             log_path(_fig),
@@ -57,7 +57,7 @@ for _fig in ("fig10", "fig12", "fig14"):
         params:
             panels=[CASES[n]["panel"] for n in _names],
             titles=[scalars_label(CASES[n]["set"]) for n in _names],
-            figures=config["figures"],
+            figures=section("figures")["figures"],
             code=code_digest("geardyn.plotting.panels"),
         log:
             log_path(_fig),

@@ -75,8 +75,8 @@ for _map in MAPS:
         params:
             name=_map,
             # the paper's sweeps in the map's plane, drawn as lines (and for the caption)
-            sweeps=sweeps_in_plane(config, _map),
-            figures=config["figures"],
+            sweeps=canonical(sweeps_in_plane(config, _map)),
+            figures=section("figures")["figures"],
             code=code_digest("geardyn.plotting.maps"),
         log:
             log_path(f"map_figure_{_map}"),

@@ -1,9 +1,10 @@
 # Model-variant study (docs/model.md#friction-models): the friction-sensitive sweeps of the
 # paper for every friction model of model_variants.variants, and their comparison with the
 # paper. Not in `all` (six variants x four sweeps); run `snakemake model_variants`.
-# Params, inputs and code digests come from geardyn.dynamics.stage through common.smk.
+# Params, inputs and code digests come from geardyn.model_variants.stage through common.smk.
 
-VARIANTS = config["model_variants"]["variants"]
+# the declared order (geardyn.schema.declared_order): the table reads the files in it
+VARIANTS = declared_order(config["model_variants"]["variants"], "model_variants.variants")
 VARIANT_SWEEPS = config["model_variants"]["sweeps"]
 # The study repeats sweeps of the config; a config without them (a user's own study) has
 # no variant study, and asking for the target says which sweeps are missing.
@@ -47,13 +48,11 @@ if not VARIANT_SWEEPS_MISSING:
 
     rule model_variants_table:
         message:
-            "Model variants against the paper: table and figure"
+            "Model variants against the paper: the table"
         input:
             variant_sweeps=[f for v in VARIANTS for f in VARIANT_SWEEP_FILES[v]],
         output:
             variants_table=stage_output("model_variants_table", "variants_table"),
-            variants_pdf=stage_output("model_variants_table", "variants_pdf"),
-            variants_png=stage_output("model_variants_table", "variants_png"),
         params:
             config=stage_config("model_variants_table"),
             code=stage_code("model_variants_table"),
@@ -69,9 +68,32 @@ if not VARIANT_SWEEPS_MISSING:
             "../scripts/model_variants_table.py"
 
 
+    rule model_variants_figure:
+        message:
+            "Model variants against the paper: the chaos window per variant"
+        input:
+            table=stage_output("model_variants_table", "variants_table"),
+        output:
+            pdf=f"{OUT}/figures/model_variants_chaos.pdf",
+            png=f"{OUT}/figures/model_variants_chaos.png",
+        params:
+            variants=list(VARIANTS),
+            figures=section("figures")["figures"],
+            code=code_digest("geardyn.plotting.model_variants"),
+        log:
+            log_path("model_variants_figure"),
+        threads: 1
+        resources:
+            mem_mb=1000,
+            runtime=5,
+        script:
+            "../scripts/model_variants_figure.py"
+
+
     rule model_variants:
         input:
             rules.model_variants_table.output,
+            rules.model_variants_figure.output,
 
 else:
 

@@ -1,5 +1,5 @@
 """Rule analyse_chunk: regime indicators of one sweep chunk (geardyn.analysis.stage)."""
 from geardyn.analysis.stage import ANALYSE_CHUNK
-from geardyn.stage import run_rule
+from geardyn.jobs import run_rule
 
 run_rule(ANALYSE_CHUNK, snakemake)  # noqa: F821 - injected by Snakemake

@@ -1,5 +1,5 @@
 """Rule archive: the archive of a run (geardyn.archive.stage)."""
 from geardyn.archive.stage import STAGE
-from geardyn.stage import run_rule
+from geardyn.jobs import run_rule
 
 run_rule(STAGE, snakemake)  # noqa: F821 - injected by Snakemake

@@ -1,5 +1,5 @@
 """The calibration's tables, figure and calibrated config (rule calibration_report)."""
 from geardyn.calibration.stage import CALIBRATION
-from geardyn.stage import run_rule
+from geardyn.jobs import run_rule
 
 run_rule(CALIBRATION, snakemake)  # noqa: F821 - injected by Snakemake

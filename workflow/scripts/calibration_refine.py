@@ -1,5 +1,5 @@
 """The refinement of the calibration's best design points (rule calibration_refine)."""
 from geardyn.calibration.stage import CALIBRATION_REFINE
-from geardyn.stage import run_rule
+from geardyn.jobs import run_rule
 
 run_rule(CALIBRATION_REFINE, snakemake)  # noqa: F821 - injected by Snakemake

@@ -1,7 +1,7 @@
 """Draw one panel figure (rules fig10, fig12, fig14)."""
 from geardyn.io import read_dataset
 from geardyn.plotting.panels import plot_panels
-from geardyn.stage import workflow_job
+from geardyn.jobs import workflow_job
 
 with workflow_job(snakemake.log[0]):
     plot_panels([read_dataset(p) for p in snakemake.input], snakemake.params.panels,

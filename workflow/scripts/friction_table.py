@@ -1,5 +1,5 @@
 """Rule friction_table: the friction table (geardyn.friction.stage)."""
 from geardyn.friction.stage import STAGE
-from geardyn.stage import run_rule
+from geardyn.jobs import run_rule
 
 run_rule(STAGE, snakemake)  # noqa: F821 - injected by Snakemake

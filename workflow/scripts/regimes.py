@@ -1,5 +1,5 @@
 """Rule regimes: the regime tables (geardyn.analysis.stage)."""
 from geardyn.analysis.stage import REGIMES
-from geardyn.stage import run_rule
+from geardyn.jobs import run_rule
 
 run_rule(REGIMES, snakemake)  # noqa: F821 - injected by Snakemake

@@ -1,5 +1,5 @@
 """Rule trajectory: the time history of one case (geardyn.dynamics.stage)."""
 from geardyn.dynamics.stage import TRAJECTORY
-from geardyn.stage import run_rule
+from geardyn.jobs import run_rule
 
 run_rule(TRAJECTORY, snakemake)  # noqa: F821 - injected by Snakemake

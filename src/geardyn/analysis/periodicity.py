@@ -84,14 +84,6 @@ def _tolerance(x, rows, rel_tol, scale, magnitude_floor) -> float:
     return rel_tol * size
 
 
-def point_tolerance(points, rel_tol: float, *, scale: float | None = None,
-                    magnitude_floor: float = 1.0e-2) -> float:
-    """Absolute tolerance ``rel_tol × size`` (size from :func:`attractor_size` unless
-    ``scale`` is given, e.g. the range of the continuous trajectory)."""
-    x = _as_points(points)
-    return _tolerance(x, _loops().finite_rows(x), rel_tol, scale, magnitude_floor)
-
-
 def _period(x, rel_tol, max_period, scale, magnitude_floor) -> int:
     if max_period < 1:
         raise ValueError(f"max_period must be >= 1; got {max_period!r}")

@@ -27,6 +27,8 @@ import numpy as np
 import xarray as xr
 
 from ..dynamics.parameters import STATE_NAMES, GearModel
+from ..dynamics.slices import solver_settings
+from ..jobs import open_inputs, write_output
 from .indicators import COUPLED_STATES, AnalysisSettings, analyse_poincare, indicator_dataset
 
 COUPLED = [STATE_NAMES.index(s) for s in COUPLED_STATES]
@@ -184,3 +186,17 @@ def analyse_point(model: GearModel, res, solver: Mapping, settings: AnalysisSett
     inds, used = analyse_values([model], res.state, res.poincare, res.lle, res.status,
                                 solver, settings)
     return inds[0], int(used[0])
+
+
+def run_analyse_chunk(config, inputs, outputs, *, sweep, chunk, log=None, **_):
+    """Entry point of the ``analyse_chunk`` stage: the indicators of one integrated chunk,
+    extending records where they disagree."""
+    stiffness, friction, data = open_inputs(inputs, "mesh_stiffness", "friction_table", "chunk")
+    ds = analyse_chunk(data, config, mesh_stiffness=stiffness, friction_table=friction)
+    if log:
+        log.info("chunk %s: indicators agree on %.1f %% of %d values; %d extended", chunk,
+                 100 * float(ds.indicators_agree.mean()), ds.indicators_agree.size,
+                 int((ds.record_periods > data.sizes["period"]).sum()))
+    write_output("indicators", ds, outputs, config=config, solver=solver_settings(config),
+                 sweep=sweep, chunk=chunk)
+    return {"indicators": ds}

@@ -186,10 +186,6 @@ class Interval:
     def label(self) -> str:
         return label(self.code)
 
-    def as_tuple(self) -> tuple[float, float, str]:
-        """(start, stop, label)."""
-        return self.low, self.high, self.label
-
 
 def runs(mask) -> list[tuple[int, int]]:
     """Index ranges [i, j] (inclusive) of the consecutive True runs of a boolean mask."""

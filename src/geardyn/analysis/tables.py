@@ -5,19 +5,14 @@ direction), ``tables/regimes_vs_paper.csv`` (the paper's statements beside ours)
 Both read assembled sweep datasets (attributes ``sweep``, ``parameter``, ``figure``,
 ``panel``; the swept parameter as dimension coordinate, in SI; variable ``regime`` from
 :func:`geardyn.analysis.indicators.sweep_indicators`), so a rule script only loads the
-datasets and calls :func:`write_csv` on these rows.
+datasets and calls :func:`geardyn.jobs.write_csv` on these rows.
 """
 
 from __future__ import annotations
 
-import csv
-import os
-import tempfile
-from pathlib import Path
-from typing import Iterable, Sequence
-
 import numpy as np
 
+from ..jobs import open_inputs, write_csv
 from ..sweepable import PARAMETERS
 from .paper_regimes import coexistence_intervals, comparison_rows
 from .regimes import intervals_rows
@@ -104,32 +99,14 @@ def paper_rows(ds, direction: str = "up") -> list[dict]:
                            jumps=jump_intervals(ds))
 
 
-def write_csv(rows: Sequence[dict], path: str | Path,
-              columns: Iterable[str] | None = None) -> Path:
-    """Write dict rows as CSV atomically (columns: given, else the union in first-seen
-    order); floats with 6 significant digits so reruns give identical bytes."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    if columns is None:
-        columns = list(dict.fromkeys(k for r in rows for k in r))
-    columns = list(columns)
-
-    def fmt(v):
-        if isinstance(v, (float, np.floating)):
-            return "" if not np.isfinite(v) else f"{float(v):.6g}"
-        if isinstance(v, (bool, np.bool_)):
-            return str(int(v))
-        return v
-
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".part", dir=path.parent)
-    try:
-        with os.fdopen(fd, "w", newline="", encoding="utf-8") as fh:
-            w = csv.DictWriter(fh, fieldnames=columns, lineterminator="\n")
-            w.writeheader()
-            for r in rows:
-                w.writerow({k: fmt(r.get(k, "")) for k in columns})
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-    return path
+def run_regimes(config, inputs, outputs, *, log=None, **_):
+    """Entry point of the regimes stage: the regime tables of every assembled sweep."""
+    (sweeps,) = open_inputs(inputs, "bifurcation")
+    write_csv([r for ds in sweeps for r in regimes_rows(ds)], outputs["regimes"])
+    rows = [r for ds in sweeps for r in paper_rows(ds, "up")]
+    write_csv(rows, outputs["paper"])
+    bad = [r for ds in sweeps for r in disagreement_rows(ds)]
+    write_csv(bad, outputs["disagreements"], columns=DISAGREEMENT_COLUMNS)
+    if log:
+        log.info("%d sweeps, %d comparison rows, %d values whose indicators disagree",
+                 len(sweeps), len(rows), len(bad))

@@ -322,3 +322,23 @@ def dataset_markdown(path: str | Path, heading: str | None = None) -> str:
             out.append(f"| {label} | {', '.join(var.dims) or '-'} | {var.dtype} | "
                        f"`{var.attrs.get('units', '')}` | {ln}{extra} |")
     return "\n".join(out) + "\n"
+
+
+def run_archive(config, inputs, outputs, *, run_dir=None, log=None, command=None, **_):
+    """Entry point of the archive stage: archive ``inputs['files']`` (paths under
+    ``run_dir``, default the parent of ``outputs['archive']``) with ``config`` and
+    ``inputs['requirements']`` if given."""
+    dest = Path(outputs["archive"])
+    run_dir = Path(run_dir) if run_dir is not None else dest.parent
+    files = {}
+    for f in inputs["files"]:
+        p = Path(f)
+        name = p.relative_to(run_dir) if p.is_relative_to(run_dir) else Path("other") / p.name
+        files[name.as_posix()] = f
+    requirements = list(inputs.get("requirements") or [])
+    out = build_archive(dest, files, config=config,
+                        requirements=requirements[0] if requirements else None,
+                        command=command or "snakemake archive")
+    if log:
+        log.info("archived %d products to %s", len(files), out)
+    return out

@@ -38,6 +38,7 @@ from typing import Mapping
 import numpy as np
 
 from ..errors import ConfigError
+from ..jobs import open_inputs, write_output
 
 _KEY = "backlash.fractal"
 
@@ -362,3 +363,24 @@ def table1(ds):
         row.append(f"{ds['clipped_fraction'].values[i]:.4f}")
         lines.append(",".join(row))
     return tab, "\n".join(lines) + "\n"
+
+
+def run_fractal_backlash(config, inputs, outputs, *, log=None, **_):
+    """Entry point of the fractal-backlash stage: b_h(φ) per D, ``outputs['fractal_backlash']``."""
+    ds = build_dataset(config)
+    write_output("fractal_backlash", ds, outputs, config=config)
+    if log:
+        for d, s in zip(ds["dimension"].values, ds["periodogram_slope"].values):
+            log.info("D = %.2f: periodogram slope %.4f (expected %.4f)", d, s, -(5 - 2 * d))
+    return {"fractal_backlash": ds}
+
+
+def run_table1(config, inputs, outputs, *, log=None, **_):
+    """Entry point of Table 1 (mean backlash per D) as CSV and NetCDF from the stage dataset."""
+    (ds,) = open_inputs(inputs, "fractal_backlash")
+    tab, csv = table1(ds)
+    write_output("csv", csv, outputs, config=config)
+    write_output("nc", tab, outputs, config=config)
+    if log:
+        log.info("\n%s", csv)
+    return {"nc": tab, "csv": csv}

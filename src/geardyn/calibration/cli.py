@@ -9,8 +9,7 @@ from pathlib import Path
 
 from ..commands import (add_command, add_config_arguments, add_input_arguments, cli_config,
                         print_json)
-from .stage import (CALIBRATION, CALIBRATION_POINT, CALIBRATION_REFINE, point_name,
-                    run_point)
+from .stage import CALIBRATION, CALIBRATION_POINT, CALIBRATION_REFINE, point_name
 
 
 def register(sub) -> None:
@@ -43,7 +42,8 @@ def calibrate(config, out: str | Path, inputs=None, log=None) -> dict:
         f = path(CALIBRATION_POINT, "evaluation", point=point_name(k))
         key = evaluation_key(evaluation_config(config, design_overrides(config, k), cal["coarse"]))
         if not (Path(f).is_file() and json.loads(Path(f).read_text())["key"] == key):
-            run_point(CALIBRATION_POINT.config(config), inputs, {"evaluation": f}, point=k, log=log)
+            CALIBRATION_POINT.run(CALIBRATION_POINT.config(config), inputs, {"evaluation": f},
+                                  point=k, log=log)
             computed += 1
         files.append(f)
     refined = CALIBRATION_REFINE.run(
@@ -53,6 +53,11 @@ def calibrate(config, out: str | Path, inputs=None, log=None) -> dict:
         CALIBRATION.config(config), {"design": files,
                                      "refinement": path(CALIBRATION_REFINE, "refinement")},
         {k: path(CALIBRATION, k) for k in CALIBRATION.outputs}, log=log)
+    from ..plotting.calibration import calibration_landscape
+
+    calibration_landscape(config, [json.loads(Path(f).read_text()) for f in files],
+                          refined["refinement"], [str(out / "figures" / f"calibration_landscape.{e}")
+                                                  for e in ("pdf", "png")])
     return {"design_computed": computed, **refined, **report}
 
 

@@ -5,8 +5,8 @@ to the rows of ``regimes_vs_paper.csv`` (our boundary beside each paper statemen
 The sweeps of one swept parameter (the three μ0 of Fig. 9, ...) are cut into
 ``chunks`` sub-ranges (one chain each, with a warm-up ``overlap``) and every chain of them
 — sweeps × directions × sub-ranges — advances in one
-:func:`geardyn.dynamics.sweep.run_chunks` batch, so the batch fills the kernel's SIMD
-lanes.
+:func:`geardyn.analysis.labelled.labelled_sweeps` batch, so the batch fills the kernel's
+SIMD lanes.  The mesh stiffness is computed per evaluation (the bore ratio changes it).
 """
 
 from __future__ import annotations
@@ -16,12 +16,13 @@ import json
 from functools import lru_cache
 from typing import Mapping, Sequence
 
-from ..analysis.record_extension import analyse_chunk, with_indicators
+from ..analysis.labelled import labelled_sweeps
 from ..analysis.tables import paper_rows
-from ..dynamics.parameters import GearModel
-from ..dynamics.stage import LABELS, SWEEP_CHUNK
-from ..dynamics.sweep import ChunkJob, assemble, by_parameter, run_chunks
-from ..commands import upstream_datasets
+from ..config import at_resolution
+from ..dynamics.slices import needs_friction_table, needs_mesh_stiffness
+from ..jobs import open_inputs
+from .design import design, design_overrides
+from .jobs import validated, write_json
 from .sections import EVALUATION_SECTIONS
 from .space import apply
 
@@ -33,19 +34,10 @@ ROW_KEYS = ("sweep", "figure", "panel", "parameter", "unit", "kind", "regime",
 
 def evaluation_config(config: Mapping, overrides: Sequence[str], resolution: Mapping) -> dict:
     """The validated study config of one evaluation: the overrides applied, only the
-    calibration sweeps at the given resolution, its solver periods and record extension."""
-    cal = config["calibration"]
-    base = {k: config[k] for k in EVALUATION_SECTIONS if k in config}
-    # the resolution's sub-ranges are its chunks, one chain each (not the study's split)
-    base["sweeps"] = {s: {**config["sweeps"][s], "points": resolution["points"],
-                          "chunks": resolution["chunks"], "chains": 1,
-                          "overlap": resolution["overlap"]}
-                      for s in cal["sweeps"]}
-    base["cases"] = {}
-    base["solver"] = {**config["solver"], "transient_periods": resolution["transient_periods"],
-                      "recorded_periods": resolution["recorded_periods"]}
-    base["analysis"] = {**config.get("analysis", {}), "extend_record": resolution["extend_record"]}
-    return apply(base, overrides)
+    calibration sweeps at the given resolution (its sub-ranges are its chunks, one chain
+    each), its solver periods and record extension (:func:`geardyn.config.at_resolution`)."""
+    base = {k: config[k] for k in (*EVALUATION_SECTIONS, "sweeps") if k in config}
+    return apply(at_resolution(base, config["calibration"]["sweeps"], resolution), overrides)
 
 
 @lru_cache(maxsize=None)
@@ -63,39 +55,38 @@ def evaluation_key(cfg: Mapping) -> str:
     return hashlib.sha256(text.encode()).hexdigest()[:16]
 
 
-def labelled_sweeps(cfg: Mapping, friction_table=None) -> list:
-    """Every sweep of ``cfg``, integrated (one batched call per swept parameter) and
-    labelled: datasets in the layout of the bifurcation datasets."""
-    given = {"friction_table": friction_table} if friction_table is not None else {}
-    inputs = upstream_datasets(SWEEP_CHUNK, cfg, given)
-    stiffness, friction = inputs.get("mesh_stiffness"), inputs.get("friction_table")
-    model = GearModel.from_config(cfg, stiffness, friction)
-    by_param: dict[str, list[str]] = {}
-    for name, sweep in cfg["sweeps"].items():
-        by_param.setdefault(sweep["parameter"], []).append(name)
-    out = {}
-    for names in by_param.values():
-        jobs = [ChunkJob(model.with_scalars(cfg["sweeps"][name].get("set", {})), name,
-                         cfg["sweeps"][name], k)
-                for name in names for k in range(cfg["sweeps"][name]["chunks"])]
-        pieces: dict[str, list] = {}
-        for job, ds in zip(jobs, run_chunks(jobs, cfg["solver"])):
-            pieces.setdefault(job.name, []).append(ds)
-        for name, parts in pieces.items():
-            ds = assemble(parts)
-            one = {**cfg, "sweeps": {name: cfg["sweeps"][name]}}
-            ds = by_parameter(with_indicators(ds, analyse_chunk(ds, one, stiffness, friction)))
-            ds.attrs.update({k: cfg["sweeps"][name][k] for k in LABELS})
-            out[name] = ds
-    return [out[n] for n in cfg["sweeps"]]
-
-
 def evaluate(config: Mapping, overrides: Sequence[str], resolution: Mapping,
              friction_table=None) -> dict:
     """One evaluation: the overrides, the resolution and, per paper statement of the
     calibration sweeps, our boundary (the up sweep, as ``regimes_vs_paper.csv``)."""
     cfg = evaluation_config(config, overrides, resolution)
+    stiffness = None
+    if needs_mesh_stiffness(cfg):
+        from ..stiffness.mesh import compute_mesh_stiffness
+
+        stiffness = compute_mesh_stiffness(cfg)
+    if friction_table is None and needs_friction_table(cfg):
+        from ..friction.table import build_friction_table
+
+        friction_table = build_friction_table(cfg)
     rows = [{k: r[k] for k in ROW_KEYS}
-            for ds in labelled_sweeps(cfg, friction_table) for r in paper_rows(ds)]
+            for ds in labelled_sweeps(cfg, stiffness, friction_table) for r in paper_rows(ds)]
     return {"key": evaluation_key(cfg), "overrides": list(overrides),
             "resolution": {k: resolution[k] for k in RESOLUTION_KEYS}, "rows": rows}
+
+
+def run_point(config, inputs, outputs, *, point, log=None, **_):
+    """Entry point of the ``calibration_point`` stage: evaluate design point ``point`` on
+    the coarse sweeps."""
+    cfg = validated(config)
+    (friction,) = open_inputs(inputs, "friction_table")
+    k = int(point)
+    if k >= cfg["calibration"]["design_points"]:
+        raise ValueError(f"design point {k}: allowed 0..{cfg['calibration']['design_points'] - 1}")
+    ev = evaluate(cfg, design_overrides(cfg, k), cfg["calibration"]["coarse"], friction)
+    ev.update(point=k, unit=[float(u) for u in design(cfg)[k]])
+    if outputs.get("evaluation"):
+        write_json(ev, outputs["evaluation"])
+    if log:
+        log.info("design point %d: %d paper statements compared", k, len(ev["rows"]))
+    return {"evaluation": ev}

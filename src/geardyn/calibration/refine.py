@@ -7,33 +7,20 @@ from __future__ import annotations
 
 import json
 import logging
-import os
-import tempfile
 from pathlib import Path
 from typing import Mapping, Sequence
 
 import numpy as np
 from scipy.optimize import minimize
 
+from ..jobs import open_inputs
+from ..schema import declared_order
 from .evaluate import evaluate, evaluation_config, evaluation_key
+from .jobs import read_json, validated, write_json
 from .score import score
 from .space import parameters, point_overrides, point_values
 
 log = logging.getLogger(__name__)
-
-
-def write_json(payload, path: str | Path) -> None:
-    """Write JSON atomically (sorted keys: same content, same bytes)."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".part", dir=path.parent)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            fh.write(json.dumps(payload, indent=1, sort_keys=True, allow_nan=False) + "\n")
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
 
 
 class EvaluationCache:
@@ -94,3 +81,46 @@ def refine(config: Mapping, start: Sequence[float], figures: Sequence[str],
              options={"maxfev": budget, "initial_simplex": simplex,
                       "xatol": 1e-3, "fatol": 1e-6})
     return history
+
+
+def run_refine(config, inputs, outputs, *, log=None, cache_dir=None, **_):
+    """Entry point of the ``calibration_refine`` stage: refine the best design points of every fit on the fine sweeps; evaluate the default
+    model there too. Evaluations are cached in ``cache_dir`` (default: ``cache/`` beside
+    the output)."""
+    cfg = validated(config)
+    cal = cfg["calibration"]
+    (friction,) = open_inputs(inputs, "friction_table")
+    design_evals = [read_json(v) for v in inputs["design"]]
+    if cache_dir is None:
+        cache_dir = Path(outputs["refinement"]).parent / "cache"
+    cache = EvaluationCache(cache_dir)
+    default = cache.get(cfg, [], cal["fine"], friction)
+    evaluations = {default["key"]: default}
+    fits = {}
+    for name in declared_order(cal["fits"], "calibration.fits"):
+        figures = cal["fits"][name]
+        def coarse(ev):
+            s = score(ev["rows"], figures, cal["scales"], cal["error_cap"])
+            return (s, ev["point"])
+        ranked = sorted(design_evals, key=coarse)[:max(cal["refine"]["starts"], 1)]
+        history = []
+        for ev in ranked:
+            history += refine(cfg, ev["unit"], figures, cache, friction,
+                              evaluations=1 if cal["refine"]["starts"] == 0 else None)
+        for h in history:
+            evaluations[h["key"]] = cache.get(cfg, h["overrides"], cal["fine"], friction)
+        best = min(history, key=lambda h: h["score"])
+        fits[name] = {"figures": list(figures), "starts": [ev["point"] for ev in ranked],
+                      "history": history, "best": best,
+                      "default_score": score(default["rows"], figures, cal["scales"],
+                                             cal["error_cap"])}
+        if log:
+            log.info("fit %s: score %.4g (default %.4g) after %d evaluations", name,
+                     best["score"], fits[name]["default_score"], len(history))
+    payload = {"default": default, "fits": fits, "evaluations": evaluations}
+    if outputs.get("refinement"):
+        write_json(payload, outputs["refinement"])
+    if log:
+        log.info("refinement: %d evaluations computed, the others read from %s",
+                 cache.computed, cache_dir)
+    return {"refinement": payload, "refinement_computed": cache.computed}

@@ -6,12 +6,15 @@ calibrated config (a complete config, validated by :mod:`geardyn.config`)."""
 
 from __future__ import annotations
 
+from pathlib import Path
 from typing import Mapping, Sequence
 
 import numpy as np
 import yaml
 
 from ..config import validate_config
+from ..jobs import write_csv
+from .jobs import read_json, validated
 from .design import design
 from .score import CONFLICTS, fit_scores, numbers
 from .sensitivity import effects
@@ -116,3 +119,23 @@ def calibrated_config(config: Mapping, refinement: Mapping) -> tuple[dict, str]:
     text = header + yaml.safe_dump(cfg, sort_keys=False, allow_unicode=True, width=100)
     validate_config(yaml.safe_load(text))  # what is written reads back as a valid config
     return cfg, text
+
+
+def run_report(config, inputs, outputs, *, log=None, **_):
+    """Entry point of the ``calibration`` stage: the tables and the calibrated config (the
+    landscape figure is its own rule: :func:`geardyn.plotting.calibration.calibration_landscape`)."""
+    cfg = validated(config)
+    design_evals = [read_json(v) for v in inputs["design"]]
+    refinement = read_json(inputs["refinement"])
+    rows = calibration_rows(cfg, design_evals, refinement)
+    sens = sensitivity_rows(cfg, design_evals)
+    _, text = calibrated_config(cfg, refinement)
+    if outputs.get("evaluations"):
+        write_csv(rows, outputs["evaluations"])
+        write_csv(vs_paper_rows(cfg, refinement, design_evals), outputs["vs_paper"])
+        write_csv(sens, outputs["sensitivity"])
+        Path(outputs["calibrated"]).write_text(text, encoding="utf-8")
+    if log:
+        for name, fit in refinement["fits"].items():
+            log.info("fit %s: %s", name, ", ".join(f"{k}={v}" for k, v in fit["best"]["values"].items()))
+    return {"rows": rows, "calibrated": text}

@@ -18,6 +18,7 @@ from typing import Mapping, Sequence
 
 from ..config import read_yaml, set_by_path, validate_config
 from ..errors import ConfigError
+from ..schema import declared_order
 
 
 @dataclass(frozen=True)
@@ -60,9 +61,13 @@ class Parameter:
 
 
 def parameters(config: Mapping) -> list[Parameter]:
-    """The declared parameters of ``calibration.parameters`` (declaration order)."""
+    """The declared parameters of ``calibration.parameters``, in the schema's order
+    (:func:`geardyn.schema.declared_order`: the design's columns do not depend on how the
+    config file orders them)."""
     out = []
-    for name, spec in config["calibration"]["parameters"].items():
+    declared = config["calibration"]["parameters"]
+    for name in declared_order(declared, "calibration.parameters"):
+        spec = declared[name]
         key = f"calibration.parameters.{name}"
         if bool(spec.get("choices")) == bool(spec.get("paths")):
             raise ConfigError(f"key '{key}': give either 'paths' (with low, high) or "
@@ -77,8 +82,9 @@ def parameters(config: Mapping) -> list[Parameter]:
             out.append(Parameter(name, spec["source"], tuple(spec["paths"]), float(low),
                                  float(high), bool(spec.get("log", False))))
         else:
+            choices = declared_order(spec["choices"], f"calibration.parameters.{name}.choices")
             out.append(Parameter(name, spec["source"], choices=tuple(
-                (c, tuple(o)) for c, o in spec["choices"].items())))
+                (c, tuple(spec["choices"][c])) for c in choices)))
     return out
 
 

@@ -24,7 +24,7 @@ import numpy as np
 from ..dynamics import kernel
 from ..dynamics.kernel import _params, _step
 from ..dynamics.parameters import GearModel
-from ..dynamics.tables import Q_BACKLASH, build_tables
+from ..dynamics.phase_tables import Q_BACKLASH, build_tables
 from ..errors import ConfigError
 from ..sweepable import PARAMETERS
 

@@ -18,7 +18,9 @@ import numpy as np
 import xarray as xr
 
 from ..dynamics.parameters import STATE_NAMES, GearModel
+from ..dynamics.slices import solver_settings
 from ..errors import ConvergenceError
+from ..jobs import open_inputs, write_output
 from ..sweepable import PARAMETERS
 from .arclength import ALL_KINDS, Branch, Continuation, switch_period_doubling
 from .floquet import PERIOD_DOUBLING
@@ -190,3 +192,17 @@ def _multiplier_vars(ds, prefix, dims, mu):
         "long_name": f"real part of the Floquet multipliers {what}", "units": "1"})
     ds[f"{prefix}multiplier_imag"] = (dims, mu.imag, {
         "long_name": f"imaginary part of the Floquet multipliers {what}", "units": "1"})
+
+
+def run_continuation(config, inputs, outputs, *, sweep, max_period=2, log=None, **_):
+    """Entry point of the ``continuation_sweep`` stage: continue the periodic orbits of
+    ``sweep`` (docs/continuation.md)."""
+    stiffness, friction = open_inputs(inputs, "mesh_stiffness", "friction_table")
+    ds = continue_sweep(config, sweep, stiffness, friction, max_period)
+    if log:
+        log.info("%d branches, %d points, %d bifurcation points", ds.sizes["branch"],
+                 ds.sizes["point"], ds.sizes["bifurcation"])
+    write_output("continuation", ds, outputs, config=config,
+                 solver={**solver_settings(config), "continuation": SETTINGS,
+                         "max_period": max_period}, sweep=sweep)
+    return {"continuation": ds}

@@ -12,7 +12,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..analysis import label
+from ..analysis.regimes import label
+from ..jobs import open_inputs, write_csv
 from ..sweepable import PARAMETERS
 
 COLUMNS = ("sweep", "parameter", "unit", "kind", "boundary", "branch", "period", "value",
@@ -78,3 +79,15 @@ def bifurcation_points_rows(cont, sweep) -> list[dict]:
 def _distance(value: float, lo: float, hi: float) -> float:
     a, b = min(lo, hi), max(lo, hi)
     return 0.0 if a <= value <= b else min(abs(value - a), abs(value - b))
+
+
+def run_bifurcation_points(config, inputs, outputs, *, log=None, **_):
+    """Entry point of the ``bifurcation_points`` stage: ``tables/bifurcation_points.csv``
+    of every sweep."""
+    conts, sweeps = open_inputs(inputs, "continuation", "bifurcation")
+    rows = [r for c, s in zip(conts, sweeps) for r in bifurcation_points_rows(c, s)]
+    write_csv(rows, outputs["table"], columns=COLUMNS)
+    if log:
+        log.info("%d rows, %d inside their brute-force cell", len(rows),
+                 sum(r.get("inside", 0) for r in rows))
+    return {"table": rows}

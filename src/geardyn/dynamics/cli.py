@@ -1,6 +1,5 @@
-"""``geardyn sweep``, ``geardyn point``, ``geardyn trajectory`` and ``geardyn
-model-variant``: the dynamics (and, for sweeps, the analysis) stages without Snakemake,
-through the same entry points."""
+"""``geardyn sweep``, ``geardyn point`` and ``geardyn trajectory``: the dynamics (and, for
+sweeps, the analysis) stages without Snakemake, through the same entry points."""
 
 from __future__ import annotations
 
@@ -8,7 +7,7 @@ from ..errors import ConfigError
 from ..commands import (cli_config, non_negative, positive, print_json, stage_command,
                         upstream_datasets)
 from .chunks import chunk_range
-from .stage import MODEL_VARIANT, SWEEP_CHUNK, TRAJECTORY
+from .stage import SWEEP_CHUNK, TRAJECTORY
 
 UPSTREAM = ("mesh_stiffness", "friction_table")
 
@@ -31,13 +30,6 @@ def register(sub) -> None:
                       out="output NetCDF file")
     p.add_argument("--case", required=True, help="case name (config key under 'cases')")
     p.set_defaults(func=run_trajectory)
-
-    p = stage_command(sub, "model-variant", MODEL_VARIANT.help, inputs=UPSTREAM,
-                      out="output directory: one labelled sweep dataset SWEEP.nc per study "
-                          "sweep")
-    p.add_argument("--variant", required=True,
-                   help="variant name (config key under 'model_variants.variants')")
-    p.set_defaults(func=run_model_variant)
 
 
 def _inputs(args, config) -> dict:
@@ -86,9 +78,9 @@ def run_sweep(args) -> int:
 
 def point_payload(config, mesh_stiffness=None, friction_table=None) -> dict:
     """The ``geardyn point`` summary (also used by tests)."""
-    from ..analysis import AnalysisSettings
+    from ..analysis.indicators import AnalysisSettings
     from ..analysis.record_extension import analyse_point
-    from .sweep import point, point_summary
+    from .trajectory import point, point_summary
 
     model, res = point(config, mesh_stiffness=mesh_stiffness, friction_table=friction_table)
     out = point_summary(model, res)
@@ -112,22 +104,4 @@ def run_trajectory(args) -> int:
     TRAJECTORY.run(TRAJECTORY.config(config, case=args.case), _inputs(args, config),
                    {"trajectory": args.out}, case=args.case)
     print(args.out)
-    return 0
-
-
-def run_model_variant(args) -> int:
-    from pathlib import Path
-
-    config = cli_config(args)
-    variants = config["model_variants"]["variants"]
-    if args.variant not in variants:
-        raise ConfigError(f"--variant {args.variant!r}: not in 'model_variants.variants'; "
-                          f"allowed: {', '.join(variants) or 'none'}")
-    out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
-    paths = [str(out / f"{s}.nc") for s in config["model_variants"]["sweeps"]]
-    MODEL_VARIANT.run(MODEL_VARIANT.config(config, variant=args.variant),
-                      upstream_datasets(MODEL_VARIANT, config, vars(args)),
-                      {"variant_sweep": paths}, variant=args.variant)
-    print("\n".join(paths))
     return 0

@@ -1,7 +1,7 @@
 """Compile options of the kernel and the validity of its numba cache.
 
 The kernel's jitted functions inline each other across modules (:mod:`.rhs`,
-:mod:`.crossing`, :mod:`.scalar_driver`, :mod:`.simd`, :mod:`.variants` and
+:mod:`.crossing`, :mod:`.scalar_driver`, :mod:`.simd`, :mod:`.friction_models` and
 ``continuation.gear``), but numba invalidates a cached function only when its own source
 file changes: an edit of the right-hand side would leave the drivers' cached machine code
 running the old one.  So the cache entries of functions in ``geardyn/dynamics`` and

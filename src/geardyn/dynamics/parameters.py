@@ -22,6 +22,7 @@ import numpy as np
 from ..errors import ConfigError
 from ..geometry import GearPair, input_torque
 from ..sweepable import PARAMETERS
+from .slices import needs_friction_table, needs_mesh_stiffness
 
 STATE_NAMES = ("x_sp", "x_sp_velocity", "y_s", "y_s_velocity", "y_p", "y_p_velocity",
                "x_s", "x_s_velocity", "x_p", "x_p_velocity")
@@ -38,35 +39,6 @@ STATE_LONG_NAMES = (
     "dimensionless gear velocity dX_p/dtau",
 )
 
-def needs_mesh_stiffness(config: Mapping) -> bool:
-    """Whether the model reads the stiffness-stage dataset (``ltca_*`` stiffness or
-    ``ltca`` load sharing)."""
-    dyn = config["dynamics"]
-    return dyn["mesh_stiffness"]["source"] != "rectangular" or dyn["load_sharing"] == "ltca"
-
-
-def needs_friction_table(config: Mapping) -> bool:
-    """Whether the model reads the friction-stage dataset (``friction.model: ehl``)."""
-    return config["friction"]["model"] == "ehl"
-
-
-def model_config(config: Mapping) -> dict:
-    """The config an integration depends on, and nothing else (its rule params): the
-    model sections and ``solver``; of ``backlash`` the W–M settings only when the model
-    is fractal; of ``friction`` the law, μ0 and the friction model's sign (an EHL table
-    arrives as a dataset)."""
-    from ..config import subtree
-
-    out = subtree(config, "gear", "material", "operating", "dynamics", "solver")
-    b = subtree(config, "backlash")["backlash"]
-    out["backlash"] = b if b["model"] != "constant" else {
-        "model": b["model"], "half_backlash": b["half_backlash"]}
-    f = config["friction"]
-    out["friction"] = {k: f[k] for k in ("model", "coefficient", "sliding",
-                                         "sliding_velocity_scale")}
-    return out
-
-
 @dataclass(frozen=True)
 class SupportGroups:
     """Dimensionless support stiffness, damping and half clearance of one direction."""
@@ -82,7 +54,7 @@ class GearModel:
 
     Construct with :meth:`from_config`; derive a variant for one sweep value with
     :meth:`with_scalar`.  Phase functions (stiffness, load shares, friction) are
-    evaluated by :mod:`geardyn.dynamics.tables`.
+    evaluated by :mod:`geardyn.dynamics.phase_tables`.
     """
 
     pair: GearPair
@@ -122,7 +94,7 @@ class GearModel:
     mesh_damping_ratio: float = 0.05
     mesh_damping_mass: str = "equivalent"
     friction_dependent_stiffness: bool = False
-    stiffness_variants: tuple = ()    # (μ, K_m,μ/K_m,0, harmonics, table/K_m,0) per μ
+    stiffness_by_friction: tuple = ()    # (μ, K_m,μ/K_m,0, harmonics, table/K_m,0) per μ
     friction_model: str = "coulomb"
     friction_table: object = field(default=None, compare=False, repr=False)  # EHL μ table
     # friction models (docs/model.md "Friction models"); the defaults give eq. (37)
@@ -132,7 +104,7 @@ class GearModel:
 
     @property
     def uses_variant_kernel(self) -> bool:
-        """True when a friction-model term beyond eq. (37) is on (:mod:`.variants`)."""
+        """True when a friction-model term beyond eq. (37) is on (:mod:`.friction_models`)."""
         return self.friction_sliding == "dynamic" or self.support_axis_angle != 0.0
 
     # ------------------------------------------------------------------------------
@@ -151,12 +123,12 @@ class GearModel:
             if "stiffness" not in config:
                 raise ConfigError(f"key 'dynamics.mesh_stiffness.source': value {source!r} "
                                   "needs the mesh-stiffness dataset or the 'stiffness' section")
-            from ..stiffness.stage import compute_mesh_stiffness
+            from ..stiffness.mesh import compute_mesh_stiffness
 
             mesh_stiffness = compute_mesh_stiffness(config)
         harmonics: tuple = ()
         table: tuple = ()
-        stiffness_variants: tuple = ()
+        stiffness_by_friction: tuple = ()
         share_table: tuple = ()
         if source == "rectangular":
             k_mean = float(ms["mean"])
@@ -169,16 +141,16 @@ class GearModel:
                                       sel["stiffness_harmonic_phase"].values[:n].tolist()))
             table = tuple((sel["mesh_stiffness"].values / k_mean).tolist())
             if ms.get("friction_dependent"):
-                variants = []
+                by_friction = []
                 for mu in mesh_stiffness["friction_coefficient"].values.tolist():
                     v = mesh_stiffness.sel(friction_coefficient=mu)
                     n = sel.sizes["harmonic"]
-                    variants.append((
+                    by_friction.append((
                         float(mu), float(v["stiffness_mean"]) / k_mean,
                         tuple(zip(v["stiffness_harmonic_amplitude"].values[:n].tolist(),
                                   v["stiffness_harmonic_phase"].values[:n].tolist())),
                         tuple((v["mesh_stiffness"].values / k_mean).tolist())))
-                stiffness_variants = tuple(variants)
+                stiffness_by_friction = tuple(by_friction)
         if dyn["load_sharing"] == "ltca":
             sel = mesh_stiffness.sel(friction_coefficient=0.0, method="nearest")
             share_table = tuple(map(tuple, sel["load_share"].values.tolist()))
@@ -216,8 +188,8 @@ class GearModel:
             ste_phases=tuple(h.get("phase", 0.0) for h in ste),
             stiffness_source=source, double_to_single_ratio=ms["double_to_single_ratio"],
             stiffness_harmonics=harmonics, stiffness_table=table,
-            friction_dependent_stiffness=bool(stiffness_variants),
-            stiffness_variants=stiffness_variants,
+            friction_dependent_stiffness=bool(stiffness_by_friction),
+            stiffness_by_friction=stiffness_by_friction,
             load_sharing=dyn["load_sharing"], load_share_table=share_table,
             backlash_model=config["backlash"]["model"],
             backlash_settings=dict(config["backlash"]),

@@ -2,7 +2,7 @@
 
 Independent of the fixed-step kernel in everything but the physics: the phase functions
 are not read from the kernel's three-node tables but evaluated at every right-hand-side
-call (:func:`geardyn.dynamics.tables.phase_quantities`, with its splines cached); every
+call (:func:`geardyn.dynamics.phase_tables.phase_quantities`, with its splines cached); every
 segment between time-scheduled breakpoints is integrated separately so no step crosses a
 breakpoint, and every dead-zone boundary is an event at which the integration stops and
 restarts, so no step crosses a kink either.  Used by the tests and the accuracy
@@ -17,7 +17,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 from .parameters import GearModel
-from .tables import phase_quantities
+from .phase_tables import phase_quantities
 
 
 def dead_zone(x, b):

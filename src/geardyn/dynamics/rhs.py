@@ -11,7 +11,7 @@ from __future__ import annotations
 import numba as nb
 
 from .jit import _JIT
-from .tables import N_QUANTITIES, Q_BACKLASH, Q_ERROR_ACCEL, Q_FRICTION, Q_GAMMA, Q_STIFFNESS
+from .phase_tables import N_QUANTITIES, Q_BACKLASH, Q_ERROR_ACCEL, Q_FRICTION, Q_GAMMA, Q_STIFFNESS
 
 # parameter rows of ``par`` (GearModel.parameter_vector)
 (P_FM, P_2ZETA, P_RS, P_RP, P_KSY, P_CSY, P_BSY, P_KPY, P_CPY, P_BPY,

@@ -6,7 +6,7 @@ are contiguous and its constants and 10 states live in registers (tuples) for it
 time loop.  It is the reference the SIMD driver (:mod:`.simd`) equals bit for bit.
 
 The loop is shared by the kernel models (eq. (37) here, the friction models of
-:mod:`.variants`): a model is a marker instance from :func:`kernel_model` whose type
+:mod:`.friction_models`): a model is a marker instance from :func:`kernel_model` whose type
 carries its constants, initial tangent vector, grid step and tangent rescaling; numba
 compiles (and caches) one specialisation of the loop per model type.
 """

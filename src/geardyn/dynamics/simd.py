@@ -29,7 +29,7 @@ from .rhs import (_JIT, P_2ZETA, P_BPX, P_BPY, P_BSX, P_BSY, _node, _params, _rk
 from .outputs import (N_STATS, S_F_INT, S_F_MAX, S_F_MIN, S_T_BACK, S_T_SEP, S_T_TOTAL,
                       S_X_MAX, S_X_MIN, S_X_SQ, STATUS_OK)
 from .scalar_driver import DEFAULT, _divergence, _freeze, _integrate_one, _record_section
-from .tables import N_QUANTITIES
+from .phase_tables import N_QUANTITIES
 
 # rows of w: state, tangent, their step results, constants, the step's 3 × 5 node
 # coefficients and its length, the crossing flag, the force and the statistics

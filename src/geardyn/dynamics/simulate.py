@@ -8,9 +8,9 @@ from typing import Sequence
 
 import numpy as np
 
-from . import kernel, variants
+from . import friction_models, kernel
 from .parameters import GearModel
-from .tables import batch_tables
+from .phase_tables import batch_tables
 
 
 @dataclass
@@ -56,7 +56,7 @@ class Integrator:
             raise ValueError("a batch mixes eq. (37) models with friction-model variants")
         grid, h, tab = batch_tables(models, self.steps)
         par = np.ascontiguousarray(np.stack([
-            variants.parameter_vector(m) if m.uses_variant_kernel else m.parameter_vector()
+            friction_models.parameter_vector(m) if m.uses_variant_kernel else m.parameter_vector()
             for m in models]))
         return grid, tab, h, par
 
@@ -76,17 +76,17 @@ class Integrator:
             n_batch, n_record, h.shape[1], record_trajectory, lyapunov, statistics)
         simd = n_batch > 1 if self.simd is None else self.simd
         start = max(0, n_transient - self.alignment)
-        if par.shape[1] == variants.N_PARAMS:
+        if par.shape[1] == friction_models.N_PARAMS:
             if self.threads > 1 and n_batch > 1:
                 import numba
 
                 numba.set_num_threads(min(self.threads, numba.config.NUMBA_NUM_THREADS))
-                variants.integrate_parallel(y, tab, h, par, n_transient, n_record, start,
+                friction_models.integrate_parallel(y, tab, h, par, n_transient, n_record, start,
                                             self.locate, self.bound, poincare, stats, status,
                                             traj, force, lle,
                                             max(1, -(-n_batch // self.threads)))
             else:
-                variants.integrate_block(y, tab, h, par, n_transient, n_record, start,
+                friction_models.integrate_block(y, tab, h, par, n_transient, n_record, start,
                                          self.locate, self.bound, poincare, stats, status, traj,
                                          force, lle, 0, n_batch)
         elif self.threads > 1 and n_batch > 1:

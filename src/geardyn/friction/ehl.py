@@ -131,13 +131,6 @@ class EHLSolution:
         """Maximum pressure (Pa) (the outlet spike when there is one)."""
         return float(self.pressure.max())
 
-    def shear_stress(self, slide_roll: float) -> np.ndarray:
-        """Ree–Eyring τ(x) (Pa) at slide-to-roll ratio S_r; 0 in the cavitated film."""
-        du = abs(slide_roll) * self.entrainment_speed
-        eta = self.lubricant.viscosity_at(self.pressure)
-        tau = eyring_shear_stress(eta, du, self.film, self.lubricant)
-        return np.where(self.pressure > 0.0, tau, 0.0) if du > 0.0 else np.zeros_like(tau)
-
     def friction_coefficient(self, slide_roll) -> np.ndarray:
         """μ = ∫_{−b}^{b} τ dx / w (1) for each S_r (array or scalar), paper eq. (22)-(23).
 

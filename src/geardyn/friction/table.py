@@ -25,6 +25,7 @@ from scipy.interpolate import RegularGridInterpolator
 
 from ..errors import ConfigError
 from ..geometry import GearPair, input_torque, pinion_angular_speed
+from ..jobs import write_output
 from . import hertz
 from .ehl import EHLSettings, solve_line_contact
 from .empirical import benedict_kelley_friction, xu_friction
@@ -318,3 +319,13 @@ def summary(ds: xr.Dataset) -> dict[str, float]:
             "fig06_mu_ehl_max": float(f.max()),
             "h_central_over_moes_min": float((ds["h_central"] / ds["moes_h_central"]).min()),
             "h_central_over_moes_max": float((ds["h_central"] / ds["moes_h_central"]).max())}
+
+
+def run_friction_table(config, inputs, outputs, *, threads=None, log=None, **_):
+    """Entry point of the friction stage: build the table, write ``outputs['friction_table']``."""
+    ds = build_friction_table(config, workers=threads)
+    write_output("friction_table", ds, outputs, config=config, solver=config["friction"]["ehl"])
+    if log:
+        for key, value in summary(ds).items():
+            log.info("%s = %.6g", key, value)
+    return {"friction_table": ds}

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import math
 
-from ..config import load_config
+from ..schema import validate_schema
 from . import hertz
 from .ehl import EHLSettings, solve_line_contact
 from .empirical import benedict_kelley_friction, xu_friction
@@ -50,7 +50,7 @@ def paper_point_rows(slide_roll=(0.1, 0.2, 0.5, 1.0, 2.0), speeds=(1.0, 2.0, 3.0
     from ..geometry import GearPair
     from .table import nominal_load_per_width
 
-    config = load_config(None)
+    config = validate_schema({})   # the schema defaults: the paper's operating point
     gear = GearPair.from_config(config)
     lub = Lubricant.from_config(config)
     e_red = hertz.reduced_modulus(gear.youngs_modulus, gear.poisson_ratio)

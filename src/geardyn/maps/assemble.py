@@ -9,6 +9,8 @@ import numpy as np
 import xarray as xr
 
 from ..analysis.periodicity import MAX_PERIOD
+from ..dynamics.slices import solver_settings
+from ..jobs import open_inputs, write_output
 from .compute import DIMS
 
 HYSTERESIS_RTOL = 1.0e-2
@@ -70,3 +72,14 @@ def hysteresis(ds: xr.Dataset) -> xr.DataArray:
         "units": "1", "flag_values": np.array([0, 1, 2], dtype=np.int8),
         "flag_meanings": HYSTERESIS_MEANINGS,
         "comment": f"1: equal periods, dynamic factors differ by > {HYSTERESIS_RTOL:g} relative"})
+
+
+def run_assemble_map(config, inputs, outputs, *, map, log=None, **_):
+    """Entry point of the ``assemble_map`` stage: join the tiles of one map into its dataset."""
+    (tiles,) = open_inputs(inputs, "tiles")
+    ds = assemble_map(tiles)
+    if log:
+        log.info("map %s: %d tiles, %s; indicators agree on %.1f %%", map, len(tiles),
+                 dict(ds.sizes), 100 * float(ds["indicators_agree"].mean()))
+    write_output("map", ds, outputs, config=config, solver=solver_settings(config), map=map)
+    return {"map": ds}

@@ -17,7 +17,9 @@ import xarray as xr
 from ..analysis.record_extension import analyse_chunk
 from ..dynamics.chunks import chunk_plans, sweep_values
 from ..dynamics.parameters import GearModel
+from ..dynamics.slices import solver_settings
 from ..dynamics.sweep import ChunkJob, run_chunks
+from ..jobs import open_inputs, write_output
 from ..sweepable import PARAMETERS
 from .grid import block_range, outer_values, row_sweep
 
@@ -80,3 +82,22 @@ def _map_attrs(spec: Mapping) -> dict:
     return {"inner_parameter": inner, "outer_parameter": outer,
             "inner_units": PARAMETERS[inner].unit, "outer_units": PARAMETERS[outer].unit,
             "fixed_scalars_json": json.dumps(spec.get("set", {}), sort_keys=True)}
+
+
+def run_map_tile(config, inputs, outputs, *, map, block, chunk, log=None, **_):
+    """Entry point of the ``map_tile`` stage: integrate and label tile (``block``,
+    ``chunk``) of map ``map``."""
+    stiffness, friction = open_inputs(inputs, "mesh_stiffness", "friction_table")
+    ds = map_tile(config, map, int(block), int(chunk), mesh_stiffness=stiffness,
+                  friction_table=friction)
+    if log:
+        codes, counts = np.unique(ds.status.values, return_counts=True)
+        log.info("map %s tile (%s, %s): %d rows x %d values x %d directions, indicators "
+                 "agree on %.1f %%, %d extended, status counts %s", map, block, chunk,
+                 ds.sizes["row"], ds.sizes["value"], ds.sizes["direction"],
+                 100 * float(ds.indicators_agree.mean()),
+                 int((ds.record_periods > config["solver"]["recorded_periods"]).sum()),
+                 dict(zip(codes.tolist(), counts.tolist())))
+    write_output("tile", ds, outputs, config=config, solver=solver_settings(config),
+                 map=map, block=int(block), chunk=int(chunk))
+    return {"tile": ds}

@@ -45,3 +45,21 @@ def landscape_figure(rows: Sequence[Mapping], fits: Sequence[str], axes_names: S
             panel_label(ax, "abcdefgh"[k])
             ax.set_title(f"fit {fit}", loc="right")
         save_figure(fig, paths)
+
+
+def calibration_landscape(config: Mapping, design_evals: Sequence[Mapping],
+                          refinement: Mapping, paths: Iterable[str]) -> None:
+    """The landscape figure of a calibration from its products (the design evaluations
+    and the refinement): on the plane of the two parameters most influential for the
+    calibrated fit."""
+    from ..calibration.report import calibration_rows, sensitivity_rows
+    from ..calibration.sensitivity import most_influential
+    from ..calibration.space import parameters
+    from ..schema import declared_order
+
+    cal = config["calibration"]
+    rows = calibration_rows(config, design_evals, refinement)
+    sens = sensitivity_rows(config, design_evals)
+    axes = most_influential(sens, f"score_{cal['calibrated_fit']}", parameters(config))
+    landscape_figure(rows, declared_order(cal["fits"], "calibration.fits"), axes, list(paths), config.get("figures"),
+                     log_axes={p.name for p in parameters(config) if p.log})

@@ -32,3 +32,16 @@ def chaos_window_figure(rows: Sequence[Mapping], variants: Sequence[str],
         axes[0].set_ylabel("Ω")
         axes[1].legend(fontsize="x-small", frameon=False)
         save_figure(fig, paths)
+
+
+def read_comparison(path: str) -> list[dict]:
+    """The rows of ``tables/model_variants_vs_paper.csv`` with their numbers as floats
+    (empty cells stay ``""``: no value)."""
+    import csv
+
+    def number(v):
+        return float(v) if v != "" else ""
+
+    with open(path, newline="", encoding="utf-8") as fh:
+        return [{**r, **{k: number(r[k]) for k in ("friction_coefficient", "paper", "ours")}}
+                for r in csv.DictReader(fh)]

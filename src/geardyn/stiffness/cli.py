@@ -15,7 +15,7 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
-    from .stage import summary
+    from .mesh import summary
 
     config = cli_config(args)
     ds = STAGE.run(STAGE.config(config), {}, {"mesh_stiffness": args.output})["mesh_stiffness"]

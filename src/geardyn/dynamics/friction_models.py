@@ -12,7 +12,7 @@ location, statistics, Benettin λ1, divergence freeze) on a right-hand side with
   their dead zones there, so X_s, X_p feed back into the mesh deflection.
 
 Tables ``tab[b, step, node, :]`` hold :data:`.tables.N_VARIANT_QUANTITIES` columns
-(:func:`.tables.variant_quantities`); every coefficient is read as the quadratic through
+(:func:`.phase_tables.variant_quantities`); every coefficient is read as the quadratic through
 the three nodes at a fraction s of the step, which is the node value itself (bit for
 bit) at s = 0, ½, 1.  The tangent vector has all 10 components (friction and the support
 angle couple X_s, X_p into the δ-subsystem); it starts with the X part zero, so with
@@ -32,7 +32,7 @@ from .crossing import _MAX_SPLITS, _first_crossing, _regions_changed
 from .rhs import (_JIT, P_2ZETA, P_BPX, P_BPY, P_BSX, P_BSY, P_CPX, P_CPY, P_CSX, P_CSY,
                   P_FM, P_KPX, P_KPY, P_KSX, P_KSY, P_RP, P_RS, _axpy10, _rk4_sum, dead_zone)
 from .scalar_driver import drive_block, drive_parallel, kernel_model
-from .tables import (PAIR_ARM, PAIR_DIRECTION, PAIR_LOAD_FRICTION, PAIR_SLIDING, Q_BACKLASH,
+from .phase_tables import (PAIR_ARM, PAIR_DIRECTION, PAIR_LOAD_FRICTION, PAIR_SLIDING, Q_BACKLASH,
                      Q_ERROR_ACCEL, Q_ERROR_RATE, Q_PAIR, Q_STIFFNESS)
 
 # extra constants after the 16 of GearModel.parameter_vector

@@ -189,7 +189,7 @@ def _stiffness(model: GearModel, phi: np.ndarray, cache: dict | None) -> np.ndar
 
 
 def _friction_dependent_stiffness(model: GearModel, phi: np.ndarray, cache) -> np.ndarray:
-    mus = np.array([v[0] for v in model.stiffness_variants])
+    mus = np.array([v[0] for v in model.stiffness_by_friction])
     mu = model.friction_coefficient
     if mu > mus[-1] + 1e-12:
         from ..errors import ConfigError
@@ -202,7 +202,7 @@ def _friction_dependent_stiffness(model: GearModel, phi: np.ndarray, cache) -> n
     w = 0.0 if j == i else (mu - mus[i]) / (mus[j] - mus[i])
 
     def variant(k):
-        m, scale, harmonics, table = model.stiffness_variants[k]
+        m, scale, harmonics, table = model.stiffness_by_friction[k]
         if model.stiffness_source == "ltca_fourier":
             return fourier_series(scale, *_unzip(harmonics), phi)
         return segment_interp(model, phi, table, cache, f"stiffness_mu{m:g}")
@@ -309,7 +309,7 @@ def _fill_columns(model: GearModel, flat: np.ndarray, columns, out: np.ndarray,
         out[:, Q_ERROR_ACCEL] = error_acceleration(model, flat)
 
 
-# ---- friction models (docs/model.md "Friction models"; kernel: .variants) -------------
+# ---- friction models (docs/model.md "Friction models"; kernel: .friction_models) -------------
 Q_ERROR_RATE = N_QUANTITIES          # ē′(τ)
 Q_PAIR = N_QUANTITIES + 1            # first column of pair 0; per pair the 4 below
 PAIR_LOAD_FRICTION, PAIR_ARM, PAIR_SLIDING, PAIR_DIRECTION = range(4)
