@@ -8,6 +8,11 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
+# A config is data: Snakemake's own loader would evaluate a YTE template (__use_yte__) in a
+# --configfile before the Snakefile refuses it, so each is read by geardyn's reader first.
+python="$(dirname "$(command -v snakemake)")/python"   # the environment snakemake runs in
+[[ -x $python ]] || python=python3
+"$python" -m geardyn.configfiles "$@" || exit 2
 snakemake_running_here() {
     local pid
     for pid in $(pgrep -f '(^|/)snakemake( |$)' || true); do

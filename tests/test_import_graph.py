@@ -19,7 +19,7 @@ LAYERS = (
     ("geardyn.continuation", "geardyn.maps", "geardyn.calibration", "geardyn.model_variants",
      "geardyn.archive"),
     ("geardyn.plotting",),
-    ("geardyn.commands", "geardyn.cli", "geardyn.precompile", "*.cli"),
+    ("geardyn.commands", "geardyn.cli", "geardyn.precompile", "geardyn.configfiles", "*.cli"),
 )
 
 

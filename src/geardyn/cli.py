@@ -39,6 +39,9 @@ def build_parser() -> argparse.ArgumentParser:
     add_config_arguments(p)
     p.add_argument("--keys", action="store_true",
                    help="print every config key (type, unit, default, description) as Markdown")
+    p.add_argument("--cost", action="store_true",
+                   help="print the study's estimated work per part (RK4 steps, largest "
+                        "record, the keys that set them) as JSON instead of the config")
     p.set_defaults(func=_run_config)
     p = add_command(sub, "compile", "compile the numba kernels into numba's cache "
                     "(NUMBA_CACHE_DIR), so that no job compiles them")
@@ -57,7 +60,19 @@ def _run_config(args) -> int:
 
         print(keys_markdown(), end="")
         return 0
-    print_json(cli_config(args))
+    from .config import cost_estimate
+
+    config = cli_config(args)
+    parts = cost_estimate(config)
+    if args.cost:
+        print_json(parts)
+        return 0
+    print_json(config)
+    total = sum(p["steps"] for p in parts)
+    largest = max((p["record_bytes"] for p in parts), default=0)
+    print(f"geardyn config: estimate, worst case: {total:.3g} RK4 steps over "
+          f"{', '.join(p['part'] for p in parts) or 'no part'}; largest record in one job "
+          f"{largest / 2**20:.3g} MiB (geardyn config --cost)", file=sys.stderr)
     return 0
 
 

@@ -37,17 +37,26 @@ def cli_config(args) -> dict:
 
     from .config import load_config
 
-    if args.config is not None and not Path(args.config).is_file():
+    from .schema import YAMLSyntaxError
+
+    if args.config is not None and not Path(args.config).exists():
         raise ConfigError(f"--config {args.config}: no such file; allowed: a YAML config "
                           "file, e.g. config/test.yaml")
     try:
         return load_config(args.config, args.set)
-    except yaml.YAMLError as exc:
-        where = f"--config {args.config}" if args.config else "--set"
-        mark = getattr(exc, "problem_mark", None)
+    except YAMLSyntaxError as exc:
+        override = exc.source.startswith("override ")
+        where = f"--set {exc.source.removeprefix('override ')}" if override else f"--config {args.config}"
+        mark = exc.problem_mark
         line = f" (line {mark.line + 1}, column {mark.column + 1})" if mark else ""
-        raise ConfigError(f"{where}: invalid YAML{line}: {getattr(exc, 'problem', exc)}; "
-                          "allowed: YAML such as key.path=1.5") from None
+        allowed = "YAML such as key.path=1.5" if override else "a YAML mapping of sections"
+        raise ConfigError(f"{where}: invalid YAML{line}: {exc.problem}; allowed: {allowed}") from None
+    except yaml.YAMLError as exc:
+        raise ConfigError(f"--config {args.config}: invalid YAML: {exc}") from None
+    except ConfigError as exc:
+        if str(exc).startswith("override "):   # a --set argument: name the option
+            raise ConfigError("--set " + str(exc).removeprefix("override ")) from None
+        raise
     except (OSError, UnicodeDecodeError) as exc:
         raise ConfigError(f"--config {args.config}: cannot be read ({exc})") from None
 

@@ -24,7 +24,8 @@ from .schema import (StudyLoader, YAMLSyntaxError, keys_markdown, merge, read_co
 
 __all__ = ["DEFAULT_STUDY", "StudyLoader", "YAMLSyntaxError", "check_semantics",
            "keys_markdown", "load_config", "read_yaml", "schema_dir", "schema_leaves",
-           "set_by_path", "subtree", "validate_config", "workflow_config", "at_resolution"]
+           "set_by_path", "subtree", "validate_config", "workflow_config", "at_resolution",
+           "check_cost", "cost_estimate"]
 
 DEFAULT_STUDY = "config/config.yaml"
 
@@ -203,7 +204,9 @@ def load_config(path: str | Path | None = None, overrides: Iterable[str] = (),
         merge(config, copy.deepcopy(dict(updates)))
     for item in overrides:
         set_by_path(config, item)
-    return validate_config(config)
+    validate_config(config)
+    check_cost(config)
+    return config
 
 
 def workflow_config(configfiles: Iterable, updates: Mapping | None = None) -> dict:
@@ -238,3 +241,115 @@ def at_resolution(config: Mapping, sweeps: Iterable[str], resolution: Mapping) -
                      "recorded_periods": resolution["recorded_periods"]}
     out["analysis"] = {**out.get("analysis", {}), "extend_record": resolution["extend_record"]}
     return out
+
+
+# ---- what a config costs, before any job runs ----------------------------------------------
+MAX_PART_STEPS = 2.0e12
+"""RK4 steps (summed over trajectories) one part of a study may take without
+``allow_large``: about 40 times the paper study's sweeps at their worst case (every value's
+record extended to the last length), ~6 h of one core at the kernel's ~10 ns per step."""
+MAX_RECORD_BYTES = 8 << 30
+"""Largest record one job may hold in memory without ``allow_large`` (8 GiB)."""
+EXTENSION_LANES = 64   # values one record-extension batch holds (analysis.record_extension)
+
+
+def _values(n_points: int, directions) -> int:
+    return int(n_points) * len(directions)
+
+
+def _steps_per_value(solver: Mapping, transient: int | None = None,
+                     recorded: int | None = None) -> int:
+    t = solver["transient_periods"] if transient is None else transient
+    r = solver["recorded_periods"] if recorded is None else recorded
+    return (int(t) + int(r)) * int(solver["steps_per_period"])
+
+
+def _extension(values: int, lengths, steps_per_period: int) -> int:
+    """Worst case of record extension: every value continued to the last length."""
+    return values * (max(lengths) if lengths else 0) * steps_per_period
+
+
+def cost_estimate(config: Mapping) -> list[dict]:
+    """The integration work of each part of a validated study, worst case: ``part``,
+    ``steps`` (RK4 steps summed over trajectories, record extension of every value to the
+    last length included), ``record_bytes`` (the largest record one job holds) and
+    ``driver`` (the keys that set it)."""
+    solver, n = config["solver"], int(config["solver"]["steps_per_period"])
+    ext = list(config.get("analysis", {}).get("extend_record", []))
+    parts = []
+    sweeps = config.get("sweeps", {})
+    if sweeps:
+        per = {s: _values(sw["points"], sw["directions"])
+               * (1 + sw["chunks"] * sw["chains"] * sw["overlap"] / sw["points"]) for s, sw in sweeps.items()}
+        top = max(per, key=per.get)
+        values = sum(per.values())
+        extension = EXTENSION_LANES * max(ext or [0]) * 6 * 8
+        chunk = max(_values(sw["points"], sw["directions"]) / sw["chunks"]
+                    for sw in sweeps.values()) * solver["recorded_periods"] * 10 * 8
+        parts.append({"part": "sweeps", "steps": values * _steps_per_value(solver)
+                      + _extension(int(values), ext, n),
+                      "record_bytes": max(extension, chunk),
+                      "driver": f"sweeps.{top}.points ({sweeps[top]['points']}) x "
+                                f"solver.steps_per_period ({n}) x (solver.transient_periods + "
+                                "solver.recorded_periods), analysis.extend_record"
+                                + (" (the record: analysis.extend_record)" if extension > chunk
+                                   else " (the record: points per chunk x recorded_periods)")})
+    cases = config.get("cases", {})
+    if cases:
+        parts.append({"part": "cases", "steps": len(cases) * _steps_per_value(solver),
+                      "record_bytes": solver["recorded_periods"] * n * 11 * 8,
+                      "driver": f"solver.recorded_periods ({solver['recorded_periods']}) x "
+                                f"solver.steps_per_period ({n}): a case keeps every step"})
+    for name, spec in config.get("maps", {}).items():
+        values = _values(spec["inner"]["points"], spec["inner"]["directions"]) * spec["outer"]["points"]
+        parts.append({"part": f"maps.{name}", "steps": values * _steps_per_value(solver)
+                      + _extension(values, spec["extend_record"], n),
+                      "record_bytes": EXTENSION_LANES * max(spec["extend_record"] or [0]) * 6 * 8,
+                      "driver": f"maps.{name}.inner.points x maps.{name}.outer.points ({values} "
+                                "values) and maps.{name}.extend_record"})
+    mv = config.get("model_variants", {})
+    names = [s for s in mv.get("sweeps", []) if s in sweeps]
+    if mv.get("variants") and names:
+        values = len(mv["variants"]) * sum(_values(mv["points"], sweeps[s]["directions"])
+                                           for s in names)
+        parts.append({"part": "model_variants", "steps": values * _steps_per_value(
+            solver, mv["transient_periods"], mv["recorded_periods"])
+            + _extension(values, mv["extend_record"], n),
+            "record_bytes": EXTENSION_LANES * max(mv["extend_record"] or [0]) * 6 * 8,
+            "driver": "model_variants.points x model_variants.variants x model_variants.sweeps"})
+    cal = config.get("calibration", {})
+    names = [s for s in cal.get("sweeps", []) if s in sweeps]
+    if names:
+        def evaluation(res):
+            v = sum(_values(res["points"], sweeps[s]["directions"]) for s in names)
+            return (v * _steps_per_value(solver, res["transient_periods"], res["recorded_periods"])
+                    + _extension(v, res["extend_record"], n))
+        fine_evaluations = 1 + len(cal["fits"]) * max(cal["refine"]["starts"], 1) * \
+            cal["refine"]["max_evaluations"]
+        parts.append({"part": "calibration", "steps": cal["design_points"] * evaluation(cal["coarse"])
+                      + fine_evaluations * evaluation(cal["fine"]),
+                      "record_bytes": EXTENSION_LANES * max(cal["coarse"]["extend_record"]
+                                                            + cal["fine"]["extend_record"] or [0]) * 48,
+                      "driver": "calibration.design_points x calibration.coarse, and "
+                                "calibration.refine x calibration.fine"})
+    return parts
+
+
+def check_cost(config: Mapping) -> None:
+    """Refuse, before any job, a study part above :data:`MAX_PART_STEPS` or a record above
+    :data:`MAX_RECORD_BYTES`, naming the part, the estimate and the keys that drive it,
+    unless the config sets ``allow_large: true``."""
+    if config.get("allow_large"):
+        return
+    problems = []
+    for p in cost_estimate(config):
+        if p["steps"] > MAX_PART_STEPS:
+            problems.append(f"{p['part']}: about {p['steps']:.2g} RK4 steps (limit "
+                            f"{MAX_PART_STEPS:.0e}), set by {p['driver']}")
+        if p["record_bytes"] > MAX_RECORD_BYTES:
+            problems.append(f"{p['part']}: a record of about {p['record_bytes'] / 2**30:.3g} GiB "
+                            f"in one job (limit {MAX_RECORD_BYTES / 2**30:.0f} GiB), set by "
+                            f"{p['driver']}")
+    if problems:
+        raise ConfigError("the study is too large to run without 'allow_large: true':\n  - "
+                          + "\n  - ".join(problems))

@@ -28,7 +28,7 @@ from pathlib import Path
 from typing import Any, Iterable, Mapping
 
 import yaml
-from jsonschema import Draft202012Validator, validators
+from jsonschema import Draft202012Validator, ValidationError, validators
 from referencing import Registry, Resource
 from referencing.jsonschema import DRAFT202012 as _DRAFT
 
@@ -70,19 +70,75 @@ StudyLoader.add_implicit_resolver("tag:yaml.org,2002:float", _EXPONENT_FLOAT,
                                   list("-+.0123456789"))
 
 
+MAX_CONFIG_BYTES = 1 << 20
+"""Largest study config file or ``--set`` value read (the paper study is ~10 kB)."""
+MAX_CONFIG_NODES = 100_000
+"""Most YAML nodes a config may hold, aliases counted as the nodes they repeat (the paper
+study has ~2 000): an alias bomb of a few hundred bytes would otherwise expand to billions
+of values in validation."""
+MAX_CONFIG_DEPTH = 32
+"""Deepest nesting of mappings and lists in a config (the schema's deepest key is 6)."""
+
+
+def check_yaml_bounds(text: str) -> None:
+    """Refuse, from the YAML event stream and before any value is built, a text over
+    :data:`MAX_CONFIG_BYTES`, nested deeper than :data:`MAX_CONFIG_DEPTH` or holding more
+    than :data:`MAX_CONFIG_NODES` nodes once its aliases are expanded (one pass, memory
+    bounded by the text: an anchor's expanded size is counted once, at its end)."""
+    size = len(text.encode("utf-8"))
+    if size > MAX_CONFIG_BYTES:
+        raise ConfigError(f"{size} bytes; allowed: at most {MAX_CONFIG_BYTES} bytes "
+                          "(a study config is a few kB)")
+    nodes, depth, open_ = 0, 0, []        # open_: (anchor, nodes before it) per collection
+    sizes: dict[str, int] = {}
+    for event in yaml.parse(text, Loader=_SafeLoader):
+        if isinstance(event, yaml.AliasEvent):
+            if event.anchor not in sizes:
+                raise ConfigError(f"alias *{event.anchor} inside its own anchor (a "
+                                  "recursive structure); allowed: aliases of complete values")
+            nodes += sizes[event.anchor]
+        elif isinstance(event, yaml.ScalarEvent):
+            nodes += 1
+            if event.anchor:
+                sizes[event.anchor] = 1
+        elif isinstance(event, (yaml.MappingStartEvent, yaml.SequenceStartEvent)):
+            depth += 1
+            if depth > MAX_CONFIG_DEPTH:
+                raise ConfigError(f"nesting deeper than {MAX_CONFIG_DEPTH} levels at "
+                                  f"line {event.start_mark.line + 1}; allowed: at most "
+                                  f"{MAX_CONFIG_DEPTH}")
+            open_.append((event.anchor, nodes))
+            nodes += 1
+        elif isinstance(event, (yaml.MappingEndEvent, yaml.SequenceEndEvent)):
+            depth -= 1
+            anchor, before = open_.pop()
+            if anchor:
+                sizes[anchor] = nodes - before
+        if nodes > MAX_CONFIG_NODES:
+            raise ConfigError(f"more than {MAX_CONFIG_NODES} values once its aliases "
+                              "are expanded; allowed: a study config (the paper's has ~2 000)")
+
+
 class YAMLSyntaxError(ConfigError, yaml.YAMLError):
     """Invalid YAML, as a one-line ConfigError that is also a ``yaml.YAMLError`` (with its
     ``problem`` and ``problem_mark``), so a caller may word it for its own option."""
 
-    def __init__(self, message: str, problem: str, problem_mark):
+    def __init__(self, message: str, problem: str, problem_mark, source: str = ""):
         super().__init__(message)
-        self.problem, self.problem_mark = problem, problem_mark
+        self.problem, self.problem_mark, self.source = problem, problem_mark, source
 
 
-def read_yaml(text_or_stream, source: str) -> Any:
-    """Parse study YAML with :class:`StudyLoader`; errors name ``source``."""
+def read_yaml(text: str, source: str) -> Any:
+    """Parse study YAML with :class:`StudyLoader` within the bounds of
+    :func:`check_yaml_bounds`; errors name ``source``.  YAML is data here: no tag builds a
+    Python object and a Snakemake/yte template (``__use_yte__``) is refused, never run."""
     try:
-        return yaml.load(text_or_stream, Loader=StudyLoader)  # noqa: S506 (a SafeLoader)
+        check_yaml_bounds(text)
+        loaded = yaml.load(text, Loader=StudyLoader)  # noqa: S506 (a SafeLoader)
+        if isinstance(loaded, dict) and "__use_yte__" in loaded:
+            raise ConfigError("key '__use_yte__': a YTE template is code, and a study config "
+                              "is data; allowed: plain YAML (write the values themselves)")
+        return loaded
     except ConfigError as exc:
         raise ConfigError(f"{source}: {exc}") from None
     except yaml.YAMLError as exc:
@@ -90,17 +146,33 @@ def read_yaml(text_or_stream, source: str) -> Any:
         line = f" at line {where.line + 1}" if where is not None else ""
         problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
         raise YAMLSyntaxError(f"{source}: invalid YAML{line}: {problem}", problem,
-                              where) from None
+                              where, source) from None
 
 
 def read_config_file(path: str | Path) -> dict:
-    """One study config file as a mapping (empty file = all defaults)."""
+    """One study config file as a mapping (empty file = all defaults): a regular file of at
+    most :data:`MAX_CONFIG_BYTES`, read within the bounds of :func:`check_yaml_bounds`."""
+    import os
+    import stat
+
     try:
+        mode = os.stat(path).st_mode
+        if stat.S_ISDIR(mode):
+            raise ConfigError(f"config file {path}: is a directory; allowed: a YAML file")
+        if not stat.S_ISREG(mode):
+            raise ConfigError(f"config file {path}: not a regular file (a device, FIFO or "
+                              "socket); allowed: a YAML file")
+        if os.stat(path).st_size > MAX_CONFIG_BYTES:
+            raise ConfigError(f"config file {path}: {os.stat(path).st_size} bytes; allowed: at "
+                              f"most {MAX_CONFIG_BYTES} bytes (a study config is a few kB)")
         with open(path, encoding="utf-8") as fh:
-            loaded = read_yaml(fh, f"config file {path}")
+            text = fh.read(MAX_CONFIG_BYTES + 1)
     except OSError as exc:
         raise ConfigError(f"config file {path}: cannot be read ({exc.strerror}); "
                           "allowed: a readable YAML file") from None
+    except UnicodeDecodeError:
+        raise ConfigError(f"config file {path}: not UTF-8 text; allowed: a YAML file") from None
+    loaded = read_yaml(text, f"config file {path}")
     if loaded is None:
         return {}
     if not isinstance(loaded, dict):
@@ -145,7 +217,13 @@ def _extend_with_default(validator_class):
                     instance[name] = copy.deepcopy(sub["default"])
         yield from validate_properties(validator, properties, instance, schema)
 
-    return validators.extend(validator_class, {"properties": set_defaults})
+    def whole_pattern(validator, pattern, instance, schema):
+        # jsonschema searches (``$`` matches before a final newline): a name is matched whole
+        if validator.is_type(instance, "string") and re.fullmatch(pattern, instance) is None:
+            yield ValidationError(f"{instance!r} does not match {pattern!r}")
+
+    return validators.extend(validator_class, {"properties": set_defaults,
+                                               "pattern": whole_pattern})
 
 
 def _is_integer(checker, instance) -> bool:
@@ -197,7 +275,9 @@ def _describe_allowed(error) -> str:
 
 
 def _format_error(error) -> str:
-    path = ".".join(str(p) for p in error.absolute_path) or "<top level>"
+    # a key with a newline or other control character is shown escaped, on one line
+    path = ".".join(str(p).encode("unicode_escape").decode("ascii", "replace")
+                    for p in error.absolute_path) or "<top level>"
     if error.validator == "additionalProperties":
         allowed = set(error.schema.get("properties", {}))
         unknown = sorted(set(error.instance) - allowed)

@@ -14,6 +14,11 @@ properties:
     unit: "1"
     description: Name of the run; every output goes under results/{run}/.
     default: paper
+  allow_large:
+    type: boolean
+    unit: "1"
+    default: false
+    description: "Run a study whose estimated work exceeds the limits of `geardyn config --cost` (2e12 RK4 steps in one part, or an 8 GiB record in one job); false = such a study is refused before any job, with the estimate and the keys that set it."
   gear: {$ref: gear.schema.yaml, default: {}}
   material: {$ref: material.schema.yaml, default: {}}
   operating: {$ref: operating.schema.yaml, default: {}}
