@@ -6,16 +6,22 @@ min_version("9.11")
 
 import sys
 
-from geardyn.config import workflow_config
+from geardyn.config import module_config, workflow_config
 from geardyn.errors import ConfigError
 
 # The study is the one --configfile (config/config.yaml without one), complete on its own
 # with the schema defaults and never merged with another file; --config values go on top.
 # Read, validated and defaults filled by the function `geardyn config` uses, before any
 # job is scheduled; errors name the key, the value and what is allowed.
+# Used as a Snakemake module (`module geardyn: snakefile: ...; config: ...`), the config
+# the host passes is the study instead, validated the same way; its keys outside geardyn's
+# sections are the host's and ignored (docs/api.md, "As a Snakemake module").
 try:
-    _study = workflow_config(workflow.overwrite_configfiles,
-                             workflow.config_settings.overwrite_config)
+    if workflow.modifier.is_module:
+        _study = module_config(config)
+    else:
+        _study = workflow_config(workflow.overwrite_configfiles,
+                                 workflow.config_settings.overwrite_config)
 except ConfigError as _exc:
     sys.exit(f"Error: {_exc}")
 config.clear()

@@ -19,7 +19,8 @@ LAYERS = (
     ("geardyn.continuation", "geardyn.maps", "geardyn.calibration", "geardyn.model_variants",
      "geardyn.archive"),
     ("geardyn.plotting",),
-    ("geardyn.commands", "geardyn.cli", "geardyn.precompile", "geardyn.configfiles", "*.cli"),
+    ("geardyn.commands", "geardyn.api", "geardyn.cli", "geardyn.precompile", "geardyn.configfiles",
+     "*.cli"),
 )
 
 

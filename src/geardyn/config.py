@@ -25,7 +25,7 @@ from .schema import (StudyLoader, YAMLSyntaxError, keys_markdown, merge, read_co
 __all__ = ["DEFAULT_STUDY", "StudyLoader", "YAMLSyntaxError", "check_semantics",
            "keys_markdown", "load_config", "read_yaml", "schema_dir", "schema_leaves",
            "set_by_path", "subtree", "validate_config", "workflow_config", "at_resolution",
-           "check_cost", "cost_estimate"]
+           "check_cost", "cost_estimate", "module_config"]
 
 DEFAULT_STUDY = "config/config.yaml"
 
@@ -221,6 +221,19 @@ def workflow_config(configfiles: Iterable, updates: Mapping | None = None) -> di
         raise ConfigError(f"--configfile: {len(files)} files given ({', '.join(files)}); "
                           "allowed: one study config file (it is complete on its own)")
     return load_config(files[0], updates=updates)
+
+
+def module_config(given: Mapping) -> dict:
+    """The study of the workflow used as a Snakemake module: the ``config:`` the host
+    passes, its keys outside geardyn's sections (the host's own) left out, validated and
+    with defaults filled as a config file is, cost checked."""
+    from .schema import schema_sections
+
+    sections = schema_sections()
+    study = {k: copy.deepcopy(v) for k, v in dict(given).items() if k in sections}
+    validate_config(study)
+    check_cost(study)
+    return study
 
 
 def at_resolution(config: Mapping, sweeps: Iterable[str], resolution: Mapping) -> dict:

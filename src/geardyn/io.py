@@ -368,3 +368,10 @@ def config_of(ds: xr.Dataset) -> dict:
 def solver_of(ds: xr.Dataset) -> dict:
     """The solver settings stored in a dataset's provenance."""
     return json.loads(ds.attrs.get("solver_json", "{}"))
+
+
+def decoded(ds: xr.Dataset) -> xr.Dataset:
+    """A geardyn dataset in the layout :func:`read_dataset` returns, whether it is that
+    already (in memory, or read by it) or was opened by plain ``xarray.open_dataset``
+    (string labels on ``<name>_index`` dimensions)."""
+    return _decode_string_dims(ds)

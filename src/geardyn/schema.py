@@ -474,3 +474,9 @@ def declared_order(names: Iterable[str], key: str) -> list[str]:
     known = list(default) if isinstance(default, Mapping) else []
     names = list(names)
     return [n for n in known if n in names] + sorted(n for n in names if n not in known)
+
+
+def schema_sections(schema_directory: Path | None = None) -> tuple[str, ...]:
+    """The top-level keys of a study config (``run``, ``gear``, ..., ``calibration``)."""
+    root, _ = _schema_and_registry(str(schema_directory or schema_dir()))
+    return tuple(root["properties"])

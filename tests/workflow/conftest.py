@@ -98,6 +98,12 @@ class Study:
 
 
 @pytest.fixture(scope="session")
+def repo_env():
+    """:func:`copy_env`, for a test that runs its own command in the repository copy."""
+    return copy_env
+
+
+@pytest.fixture(scope="session")
 def snakemake_run():
     """:func:`run_snakemake`, for tests that need one more (cheap) snakemake call."""
     return run_snakemake

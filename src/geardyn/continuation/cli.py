@@ -3,8 +3,6 @@
 
 from __future__ import annotations
 
-import numpy as np
-
 from ..commands import cli_config, positive, print_json, stage_command, upstream_datasets
 from ..dynamics.cli import UPSTREAM
 from .stage import CONTINUATION
@@ -31,25 +29,11 @@ def _inputs(args, config) -> dict:
 
 
 def orbit_payload(config, period: int = 1, mesh_stiffness=None, friction_table=None) -> dict:
-    """The ``geardyn orbit`` payload: the orbit at the config's own parameter values."""
-    from ..dynamics.parameters import GearModel
-    from .gear import GearPoincareMap
-    from .sweep import COUPLED_NAMES, attracting_orbit
+    """The ``geardyn orbit`` payload: :func:`geardyn.api.orbit` at the config's values."""
+    from ..api import orbit
 
-    model = GearModel.from_config(config, mesh_stiffness, friction_table)
-    pmap = GearPoincareMap(model, "omega", config["solver"])
-    orbit = attracting_orbit(pmap, model.omega, int(config["solver"]["transient_periods"]),
-                             period)
-    # the smallest n dividing N with Pⁿ(x) = x (a period-1 orbit is also a period-2 one)
-    minimal = next(n for n in range(1, period + 1) if period % n == 0 and np.max(np.abs(
-        pmap(orbit.point, model.omega, n)[0] - orbit.point)) <= 1e-8 * (1 + np.max(np.abs(
-            orbit.point))))
-    mu = orbit.multipliers
-    return {"omega": model.omega, "period": period, "minimal_period": minimal,
-            "poincare": dict(zip(COUPLED_NAMES, orbit.point.tolist())),
-            "multipliers": [[float(m.real), float(m.imag)] for m in mu],
-            "multiplier_moduli": np.abs(mu).tolist(), "stable": orbit.stable,
-            "newton_iterations": orbit.iterations, "residual": orbit.residual}
+    return orbit(config, period, mesh_stiffness=mesh_stiffness,
+                 friction_table=friction_table).as_json()
 
 
 def run_orbit(args) -> int:

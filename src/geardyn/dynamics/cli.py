@@ -6,7 +6,6 @@ from __future__ import annotations
 from ..errors import ConfigError
 from ..commands import (cli_config, non_negative, positive, print_json, stage_command,
                         upstream_datasets)
-from .chunks import chunk_range
 from .stage import SWEEP_CHUNK, TRAJECTORY
 
 UPSTREAM = ("mesh_stiffness", "friction_table")
@@ -44,31 +43,28 @@ def _named(config, key: str, name: str, option: str) -> None:
 
 
 def run_sweep(args) -> int:
-    from ..analysis.stage import ANALYSE_CHUNK, ASSEMBLE_SWEEP
+    from ..api import sweep
+    from ..io import write_dataset
+    from ..analysis.stage import ASSEMBLE_SWEEP
 
     config = cli_config(args)
     _named(config, "sweeps", args.sweep, "--sweep")
-    sweep = config["sweeps"][args.sweep]
-    n = args.of or sweep["chunks"]
-    if n > sweep["points"]:
-        raise ConfigError(f"--of {n}: more chunks than the {sweep['points']} points of sweep "
-                          f"{args.sweep!r}; allowed: 1 to {sweep['points']}")
+    spec = config["sweeps"][args.sweep]
+    n = args.of or spec["chunks"]
+    if n > spec["points"]:
+        raise ConfigError(f"--of {n}: more chunks than the {spec['points']} points of sweep "
+                          f"{args.sweep!r}; allowed: 1 to {spec['points']}")
     if args.chunk is not None and args.chunk >= n:
         raise ConfigError(f"--chunk {args.chunk}: allowed: 0 to {n - 1} (--of {n})")
-    ks = [args.chunk] if args.chunk is not None else range(n)
+    ks = [args.chunk] if args.chunk is not None else list(range(n))
     up = _inputs(args, config)
-    chunks, indicators = [], []
-    for k in ks:   # as the workflow: sweep_chunk, analyse_chunk per chunk, then assemble
-        c = SWEEP_CHUNK.run(SWEEP_CHUNK.config(config, sweep=args.sweep), up, {},
-                            sweep=args.sweep, chunk=k, chunks=n)["chunk"]
-        chunks.append(c)
-        indicators.append(ANALYSE_CHUNK.run(ANALYSE_CHUNK.config(config, sweep=args.sweep),
-                                            {**up, "chunk": c}, {}, sweep=args.sweep,
-                                            chunk=f"{k:03d}")["indicators"])
-    ds = ASSEMBLE_SWEEP.run(ASSEMBLE_SWEEP.config(config, sweep=args.sweep),
-                            {"chunks": chunks, "indicators": indicators},
-                            {"bifurcation": args.out}, sweep=args.sweep,
-                            first_value=chunk_range(sweep["points"], n, ks[0])[0])["bifurcation"]
+    ds = sweep(config, args.sweep, chunks=ks, of=n, mesh_stiffness=up.get("mesh_stiffness"),
+               friction_table=up.get("friction_table"))
+    from ..dynamics.slices import solver_settings
+
+    slice_ = ASSEMBLE_SWEEP.config(config, sweep=args.sweep)
+    write_dataset(ds, args.out, title=ASSEMBLE_SWEEP.title("bifurcation", sweep=args.sweep),
+                  config=slice_, solver=solver_settings(slice_))
     agree = 100 * float(ds["indicators_agree"].mean())
     n_values = ds.sizes[ds.attrs["parameter"]]
     print(f"sweep {args.sweep}: {n_values} values x {ds.sizes['direction']} "
@@ -77,19 +73,10 @@ def run_sweep(args) -> int:
 
 
 def point_payload(config, mesh_stiffness=None, friction_table=None) -> dict:
-    """The ``geardyn point`` summary (also used by tests)."""
-    from ..analysis.indicators import AnalysisSettings
-    from ..analysis.record_extension import analyse_point
-    from .trajectory import point, point_summary
+    """The ``geardyn point`` summary: :func:`geardyn.api.point`."""
+    from ..api import point
 
-    model, res = point(config, mesh_stiffness=mesh_stiffness, friction_table=friction_table)
-    out = point_summary(model, res)
-    ind, periods = analyse_point(model, res, config["solver"],
-                                 AnalysisSettings.from_mapping(config.get("analysis")))
-    out.update(ind.as_json())
-    out["n_poincare_distinct"] = ind.n_distinct
-    out["record_periods"] = periods
-    return out
+    return point(config, mesh_stiffness=mesh_stiffness, friction_table=friction_table)
 
 
 def run_point(args) -> int:
