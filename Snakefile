@@ -15,9 +15,10 @@ from geardyn.errors import ConfigError
 # job is scheduled; errors name the key, the value and what is allowed.
 # Used as a Snakemake module (`module geardyn: snakefile: ...; config: ...`), the config
 # the host passes is the study instead, validated the same way; its keys outside geardyn's
-# sections are the host's and ignored (docs/api.md, "As a Snakemake module").
+# sections are the host's and ignored (docs/api.md, "As a Snakemake module").  Snakemake
+# marks such a module's modifier `skip_configfile` (the top level's is a module too).
 try:
-    if workflow.modifier.is_module:
+    if workflow.modifier.skip_configfile:
         _study = module_config(config)
     else:
         _study = workflow_config(workflow.overwrite_configfiles,
