@@ -71,6 +71,22 @@ maps:
     set: {omega: 2.4}
     extend_record: [1000]
 
+# Basins of attraction (target basins, not in all; docs/basins.md) at fig09b's settings
+# (mu0 = 0.05), Omega = 0.95 and 1.9 where its up and down sweeps differ: 200 x 200 initial
+# conditions of (X_sp, X_sp') around the static equilibrium and 4096 Sobol samples, 2000 +
+# 200 periods each (one job per study; docs/basins.md states the cost).
+basins:
+  fig09b_095: &basin_paper
+    set: {omega: 0.95, friction_coefficient: 0.05}
+    x: {coordinate: x_sp, start: -60.0, stop: 60.0, points: 200}
+    y: {coordinate: x_sp_velocity, start: -60.0, stop: 60.0, points: 200}
+    samples: {points: 4096, seed: 1}
+    transient_periods: 2000
+    recorded_periods: 200
+  fig09b_190:
+    <<: *basin_paper
+    set: {omega: 1.9, friction_coefficient: 0.05}
+
 # The calibration (docs/calibration.md): a 32-point Sobol design on coarse sweeps (24
 # values, 120 + 50 periods), Nelder-Mead from the best point of each fit on 48 values
 # (10 evaluations); the declared space is the schema default (calibration.schema.yaml).

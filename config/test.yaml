@@ -68,6 +68,18 @@ maps:
     outer: {parameter: friction_coefficient, start: 0.0, stop: 0.09, points: 4, blocks: 2}
     extend_record: [96]
 
+# Basins of attraction (docs/basins.md), tiny: 16 x 16 initial conditions and 64 Sobol samples
+# at Omega = 0.95 of fig09b, where its up and down sweeps end on different attractors.
+basins:
+  fig09b_095:
+    set: {omega: 0.95, friction_coefficient: 0.05}
+    x: {coordinate: x_sp, start: -60.0, stop: 60.0, points: 16}
+    y: {coordinate: x_sp_velocity, start: -60.0, stop: 60.0, points: 16}
+    samples: {points: 64, seed: 1}
+    transient_periods: 2000
+    recorded_periods: 64
+    entropy_box: 4
+
 # The calibration (docs/calibration.md), tiny: three parameters, 6 design points, three sweeps.
 calibration:
   design_points: 6

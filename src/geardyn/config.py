@@ -72,6 +72,37 @@ def _map_problems(config: Mapping) -> list[str]:
     return problems
 
 
+def _basin_problems(config: Mapping) -> list[str]:
+    """Cross-key rules of ``basins`` (docs/basins.md): two different coordinates, ordered
+    ranges of positive width (grid and sample box), plane coordinates not in `base`, at least
+    two entropy boxes along each axis.  The schema has already refused unknown coordinates
+    and non-finite values (naming the key)."""
+    problems: list[str] = []
+    for name, spec in config.get("basins", {}).items():
+        key = f"basins.{name}"
+        if spec["x"]["coordinate"] == spec["y"]["coordinate"]:
+            problems.append(f"key '{key}.y.coordinate': value {spec['y']['coordinate']!r} is "
+                            "also the x coordinate; allowed: another coupled state")
+        ranges = [(f"{key}.{a}", spec[a]) for a in ("x", "y")]
+        ranges += [(f"{key}.samples.box.{c}", r)
+                   for c, r in spec.get("samples", {}).get("box", {}).items()]
+        for where, r in ranges:
+            if not r["start"] < r["stop"]:
+                problems.append(f"key '{where}.start': value {r['start']!r} must be < "
+                                f"'{where}.stop' = {r['stop']!r} (a box of positive width)")
+        for c in spec.get("base", {}):
+            if c in (spec["x"]["coordinate"], spec["y"]["coordinate"]):
+                problems.append(f"key '{key}.base.{c}': {c!r} is a coordinate of the plane; "
+                                "allowed: offsets of the states off the plane")
+        box = spec["entropy_box"]
+        for a in ("x", "y"):
+            if spec[a]["points"] < 2 * box:
+                problems.append(f"key '{key}.{a}.points': value {spec[a]['points']!r} gives fewer "
+                                f"than two boxes of 'basins.{name}.entropy_box' = {box!r}; "
+                                f"allowed: >= {2 * box}")
+    return problems
+
+
 def _sweep_problems(config: Mapping) -> list[str]:
     problems: list[str] = []
     for name, sweep in config.get("sweeps", {}).items():
@@ -128,7 +159,7 @@ def _stage_problems(config: Mapping, pair) -> list[str]:
 
 def check_semantics(config: Mapping) -> None:
     """Rules across keys that the schema cannot state (e.g. start < stop)."""
-    problems = _sweep_problems(config) + _map_problems(config)
+    problems = _sweep_problems(config) + _map_problems(config) + _basin_problems(config)
     pair = None
     try:
         from .geometry import GearPair

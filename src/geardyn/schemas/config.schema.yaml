@@ -34,4 +34,5 @@ properties:
   figures: {$ref: figures.schema.yaml, default: {}}
   model_variants: {$ref: model_variants.schema.yaml, default: {}}
   maps: {$ref: maps.schema.yaml, default: {}}
+  basins: {$ref: basins.schema.yaml, default: {}}
   calibration: {$ref: calibration.schema.yaml, default: {}}
