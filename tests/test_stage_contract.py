@@ -165,8 +165,11 @@ def test_params_are_canonical_whatever_the_key_order_and_number_spelling():
     for stage in STAGES:
         wildcards = {"sweep": next(iter(config["sweeps"])), "case": next(iter(config["cases"])),
                      "variant": next(iter(config["model_variants"]["variants"])),
-                     "map": next(iter(config["maps"]), None), "point": 0}
+                     "map": next(iter(config["maps"]), None), "point": 0,
+                     "basin": next(iter(config["basins"]), None)}
         if stage.name in ("map_tile", "assemble_map") and wildcards["map"] is None:
+            continue
+        if stage.name == "basins" and wildcards["basin"] is None:
             continue
         a = stage.config(config, **wildcards)
         b = stage.config(reordered, **wildcards)
