@@ -15,7 +15,8 @@ REPO = Path(__file__).resolve().parents[1]
 # other worker can take them: a second worker only makes a second copy (a tar) for them.
 WORKFLOW_DIR = "tests/workflow/"
 OWN_RUNS = tuple(WORKFLOW_DIR + name for name in
-                 ("test_slurm.py", "test_model_variants.py", "test_maps_workflow.py"))
+                 ("test_slurm.py", "test_model_variants.py", "test_maps_workflow.py",
+                  "test_basins_workflow.py"))
 
 
 def _work_unit(nodeid: str) -> str:
