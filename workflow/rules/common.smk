@@ -157,6 +157,8 @@ def archive_datasets():
             names += [path.format(case=c) for c in CASES]
         elif "{map}" in path:
             continue   # maps are not in `all` and not archived (docs/maps.md)
+        elif "{basin}" in path:
+            continue   # basin studies are not in `all` and not archived (docs/basins.md)
         else:
             names.append(path)
     paths = [f"{OUT}/{n}" for n in names]
