@@ -351,6 +351,16 @@ def cost_estimate(config: Mapping) -> list[dict]:
                       "record_bytes": EXTENSION_LANES * max(spec["extend_record"] or [0]) * 6 * 8,
                       "driver": f"maps.{name}.inner.points x maps.{name}.outer.points ({values} "
                                 "values) and maps.{name}.extend_record"})
+    for name, spec in config.get("basins", {}).items():
+        states = spec["x"]["points"] * spec["y"]["points"] + spec["samples"]["points"]
+        parts.append({"part": f"basins.{name}", "steps": states * _steps_per_value(
+            solver, spec["transient_periods"], spec["recorded_periods"]),
+            # one job holds every state's coupled Poincaré points (6 float64 per period)
+            "record_bytes": states * spec["recorded_periods"] * 6 * 8,
+            "driver": f"basins.{name}.x.points x basins.{name}.y.points + "
+                      f"basins.{name}.samples.points ({states} states) x "
+                      f"(basins.{name}.transient_periods + recorded_periods) x "
+                      f"solver.steps_per_period ({n})"})
     mv = config.get("model_variants", {})
     names = [s for s in mv.get("sweeps", []) if s in sweeps]
     if mv.get("variants") and names:

@@ -139,3 +139,15 @@ def test_cli_refuses_a_bad_study_or_name_in_one_line(tmp_path):
         assert "Traceback" not in proc.stderr and len(lines) <= 2, proc.stderr
         assert len([ln for ln in lines if "basins.t.x.start" in ln or "'nope'" in ln]) == 1
         assert not (tmp_path / "o.nc").exists()
+
+
+def test_cost_estimate_counts_every_state_of_a_study():
+    from geardyn.config import cost_estimate
+
+    cfg = load_config(TEST_CONFIG)
+    spec = cfg["basins"]["fig09b_095"]
+    part = next(p for p in cost_estimate(cfg) if p["part"] == "basins.fig09b_095")
+    states = 16 * 16 + 64   # config/test.yaml: the grid and the Sobol samples
+    assert part["steps"] == states * (spec["transient_periods"] + spec["recorded_periods"]) \
+        * cfg["solver"]["steps_per_period"]
+    assert part["record_bytes"] == states * spec["recorded_periods"] * 6 * 8
