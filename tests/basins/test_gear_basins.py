@@ -57,12 +57,15 @@ def hysteresis_study():
 
 def test_test_study_shows_coexisting_attractors(hysteresis_study):
     """At Ω = 0.95, μ0 = 0.05 the test config's up sweep ends on period 1 (rms X_sp 87.7)
-    and the down sweep on another attractor (rms 76.5; ``geardyn.api.sweep`` over 0.8-1.2):
+    and the down sweep on another attractor (rms 76.5; measured with ``geardyn.api.sweep``
+    of Ω over 0.8-1.2, 9 values, both directions):
     the basin picture must hold at least two attractors, each with a basin of more than one
     grid point, and the Sobol fractions must agree with the grid's within three combined
     binomial standard errors."""
     ds = hysteresis_study
     assert ds.sizes["attractor"] >= 2
+    # the up sweep's period-1 attractor is one of them
+    assert 1 in ds.attractor_period.values.tolist()
     counts = np.bincount(ds.basin.values.ravel(), minlength=ds.sizes["attractor"])
     assert (counts > 1).sum() >= 2, counts
     assert float(ds.grid_fraction.sum()) == pytest.approx(1.0, abs=1e-12)

@@ -125,6 +125,7 @@ def basin_study(config: Mapping, name: str, mesh_stiffness=None, friction_table=
     samples, sampled = sample_states(base, spec)
     states = np.concatenate([grid, samples])
     points, lle, diverged = integrate_states(model, states, config["solver"], spec, log)
+    # the indicator thresholds; a record extension is never run here
     settings = AnalysisSettings.from_mapping(
         {k: v for k, v in config.get("analysis", {}).items() if k != "extend_record"})
     regimes = classify_sequences(points, lle=lle, diverged=diverged, settings=settings)

@@ -10,8 +10,11 @@ from ..stage import Output, Stage
 
 
 def basin_config(config: Mapping, basin: str, **_) -> dict:
-    """Config of one basin study's job: the model slice, ``analysis`` and that study."""
-    return {**model_config(config), **subtree(config, "analysis"),
+    """Config of one basin study's job: the model slice, the ``analysis`` thresholds (not
+    its record extension, which a basin study does not use) and that study."""
+    analysis = {k: v for k, v in subtree(config, "analysis")["analysis"].items()
+                if k != "extend_record"}
+    return {**model_config(config), "analysis": analysis,
             "basins": {basin: subtree(config, "basins")["basins"][basin]}}
 
 
