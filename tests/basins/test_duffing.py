@@ -18,7 +18,8 @@ import pytest
 from scipy.integrate import solve_ivp
 from scipy.stats import qmc
 
-from geardyn.basins.labels import basin_entropy, basin_fractions, classify_sequences, match_attractors
+from geardyn.basins.labels import (basin_entropy, basin_fractions, classify_sequences,
+                                   match_attractors)
 
 DELTA, ALPHA, BETA, GAMMA, OMEGA = 0.25, -1.0, 1.0, 0.1, 1.2
 N_TRANSIENT, N_RECORD = 40, 32

@@ -8,7 +8,8 @@ import numpy as np
 import pytest
 
 from geardyn.analysis.regimes import CHAOTIC, DIVERGED
-from geardyn.basins.labels import basin_entropy, basin_fractions, classify_sequences, match_attractors
+from geardyn.basins.labels import (basin_entropy, basin_fractions, classify_sequences,
+                                   match_attractors)
 
 N = 64
 
@@ -67,7 +68,8 @@ def test_entropy_of_one_basin_is_zero_and_of_a_fine_checkerboard_ln2():
     s_b, s_bb, n, n_b = basin_entropy(checker, 2)
     # every 2 × 2 box holds two pixels of each label: S_i = ln 2
     assert (n, n_b) == (25, 25)
-    assert s_b == pytest.approx(np.log(2), rel=1e-14) and s_bb == pytest.approx(np.log(2), rel=1e-14)
+    assert s_b == pytest.approx(np.log(2), rel=1e-14)
+    assert s_bb == pytest.approx(np.log(2), rel=1e-14)
 
 
 def test_entropy_of_a_straight_boundary():

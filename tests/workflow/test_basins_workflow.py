@@ -45,9 +45,10 @@ def test_basins_target_writes_every_study_and_figure(basins_run, study):
 def test_cli_writes_the_same_data(basins_run, workflow_repo, study, tmp_path):
     name = next(iter(study.config["basins"]))
     out = tmp_path / "cli.nc"
-    proc = subprocess.run([sys.executable, "-m", "geardyn.cli", "basins", "--config", "config/test.yaml",
-                           "--basin", name, "--out", str(out)], cwd=workflow_repo,
-                          capture_output=True, text=True, timeout=600, env={**os.environ, "PYTHONPATH": str(workflow_repo / "src")})
+    env = {**os.environ, "PYTHONPATH": str(workflow_repo / "src")}   # the copy's code
+    proc = subprocess.run([sys.executable, "-m", "geardyn.cli", "basins", "--config",
+                           "config/test.yaml", "--basin", name, "--out", str(out)],
+                          cwd=workflow_repo, capture_output=True, text=True, timeout=600, env=env)
     assert proc.returncode == 0, proc.stderr
     rule = read_dataset(basins_run / "datasets" / f"basins_{name}.nc")
     cli = read_dataset(out)

@@ -3,7 +3,8 @@ the workflow uses."""
 
 from __future__ import annotations
 
-from ..commands import add_command, add_config_arguments, add_input_arguments, cli_config, upstream_datasets
+from ..commands import (add_command, add_config_arguments, add_input_arguments, cli_config,
+                        upstream_datasets)
 from ..errors import ConfigError
 from .stage import STAGE
 
