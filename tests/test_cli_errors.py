@@ -95,7 +95,8 @@ def test_help_describes_every_command():
     assert "`" not in top
     for command in ("config", "sweep", "point", "trajectory", "model-variant", "stiffness", "ehl",
                     "friction-table", "backlash", "archive", "verify-archive",
-                    "describe-dataset", "agreement", "validation", "ehl-verification"):
+                    "describe-dataset", "agreement", "validation", "ehl-verification",
+                    "basins"):
         res = geardyn(command, "--help")
         assert res.returncode == 0, command
         # the line after the usage block is the command's description
