@@ -227,9 +227,21 @@ def test_input_dataset_is_not_modified(tmp_path):
 
 
 def test_stale_temporary_of_a_killed_writer_is_removed(tmp_path):
-    stale = tmp_path / ".s.nc.abc123.part"  # what a SIGKILLed write_dataset leaves behind
+    """A temporary whose writer is gone (its pid no longer runs on this host) is removed
+    by the next write of the same target; another target's is not (the live-writer
+    cases: tests/test_outputs.py)."""
+    import subprocess
+    import sys
+
+    from geardyn.io import temporary_path
+
+    ended = subprocess.run([sys.executable, "-c", "import os; print(os.getpid())"],
+                           capture_output=True, text=True, check=True)
+    pid = int(ended.stdout)   # a process that has exited: what a SIGKILLed writer leaves
+    mine = temporary_path(tmp_path / "s.nc").name
+    stale = tmp_path / mine.replace(f".{os.getpid()}.", f".{pid}.")
     stale.write_bytes(b"half a file")
-    other = tmp_path / ".other.nc.abc123.part"
+    other = tmp_path / stale.name.replace(".s.nc.", ".other.nc.")
     other.write_bytes(b"another target's temporary")
     write_dataset(sample_dataset(), tmp_path / "s.nc", title="s")
     assert not stale.exists() and other.exists()

@@ -23,3 +23,8 @@ class IntegrationError(GeardynError, RuntimeError):
 
 class DatasetError(GeardynError, OSError):
     """A dataset cannot be read or fails its checksum; the message names the file."""
+
+
+class OutputError(GeardynError, OSError):
+    """An output cannot be written where asked (a device, a directory, a full or read-only
+    file system, ...); the message names the path and the cause, and nothing was written."""

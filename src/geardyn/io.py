@@ -24,9 +24,21 @@ Every dataset geardyn produces goes through :func:`write_dataset`, which
   write stays byte-reproducible);
 * writes to a temporary file in the target directory, flushes it to disk (``fsync``)
   and renames it into place (``os.replace`` is atomic on POSIX), so a crash never
-  leaves a partial file under the final name (a temporary left by a killed writer is
-  removed by the next successful write of the same file).  The file gets the ordinary permissions
-  of the umask (``mkstemp`` alone would leave it readable by the owner only).
+  leaves a partial file under the final name (:func:`atomic_output`, shared by every
+  writer of the package).  The file gets the ordinary permissions of the umask.
+
+Every output of the package (datasets, CSV and text, figures, JSON) is written through
+:func:`atomic_output`, so all of them share one rule (:func:`check_output`): an output is a
+regular file, new or existing, in a directory that can take a new file.  A device node
+(``/dev/full``), a FIFO, a socket or a directory under the output's name is refused
+without being opened or replaced (``os.replace`` would have put a regular file in place of
+the device node); a failed write (no space, quota, read-only file system, file-size
+limit, permission) is a :class:`~geardyn.errors.OutputError` naming the path and the
+cause, and leaves no file behind.  The temporary's name holds its writer (host, pid
+namespace, pid and a random token), so two writers of one target never share a temporary
+and a writer removes another's only when that writer provably no longer runs (same host
+and pid namespace, pid gone): two runs of a study side by side (which scripts/snakemake.sh
+refuses, but a user may start snakemake twice) cannot delete each other's temporaries.
 
 Nothing time-dependent is written unless ``SOURCE_DATE_EPOCH`` is set (then as
 ``date_created`` and as the timestamp of the ``history`` line): the same config gives
@@ -35,17 +47,21 @@ the same data and attributes.
 
 from __future__ import annotations
 
+import errno
 import hashlib
 import json
 import os
+import secrets
+import socket
+import stat
 import subprocess
 import sys
-import tempfile
+from contextlib import contextmanager
 from datetime import datetime, timezone
 from functools import lru_cache
 from importlib import metadata
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, Mapping
+from typing import TYPE_CHECKING, Any, Iterator, Mapping
 
 import numpy as np
 
@@ -53,7 +69,7 @@ if TYPE_CHECKING:  # imported where a dataset is opened: the Snakefile's parse r
     import xarray as xr
 
 from . import __version__
-from .errors import DatasetError
+from .errors import DatasetError, OutputError
 
 CONVENTIONS = "CF-1.11"
 PAPER_REFERENCE = (
@@ -68,6 +84,9 @@ LABEL_DIM_SUFFIX = "_index"
 _LEGACY_LABELS_ATTR = "geardyn_labels"
 _COMPRESSION = {"zlib": True, "complevel": 4, "shuffle": True, "fletcher32": True}
 _DIGEST_ATTR = "geardyn_data_sha256"
+# errno values that an OSError of a write carries (netCDF4 also raises OSError with
+# negative netCDF codes, e.g. -101 for an HDF error, which say nothing of the cause)
+_ERRNOS = frozenset(errno.errorcode)
 
 
 @lru_cache(maxsize=1)
@@ -233,10 +252,199 @@ def _fsync_dir(directory: Path) -> None:
         os.close(fd)
 
 
-def _umask() -> int:
-    mask = os.umask(0)
-    os.umask(mask)
-    return mask
+# ---- outputs: one rule for every file the package writes -----------------------------
+
+_SPECIAL = ((stat.S_ISDIR, "a directory"), (stat.S_ISCHR, "a character device"),
+            (stat.S_ISBLK, "a block device"), (stat.S_ISFIFO, "a FIFO (named pipe)"),
+            (stat.S_ISSOCK, "a socket"))
+_ALLOWED = "allowed: a regular file (new or existing) in a writable directory"
+# Bytes appended to a temporary whose write failed inside a library (netCDF-C/HDF5 say
+# only "HDF error"), to learn the errno: more than any single write of a geardyn dataset.
+_PROBE_BYTES = 16 << 20
+
+
+def _kind(mode: int) -> str | None:
+    return next((name for test, name in _SPECIAL if test(mode)), None)
+
+
+def refuse_special(path: str | Path, what: str = "output", *,
+                   directory_ok: bool = False) -> None:
+    """Refuse an output path that names something other than a regular file (a device
+    node, FIFO, socket or, unless ``directory_ok``, a directory; after symlinks): it is
+    neither opened (a FIFO would block) nor replaced.  A missing path is fine.  Cheap:
+    :meth:`geardyn.stage.Stage.run` runs it before the computation too, so a bad
+    ``--out`` fails at once rather than after minutes of work."""
+    try:
+        mode = os.stat(path).st_mode
+    except (FileNotFoundError, NotADirectoryError):
+        return   # (a file above it: check_output names that)
+    except OSError as exc:
+        raise output_failure(path, exc, what) from None
+    kind = _kind(mode)
+    if kind and not (directory_ok and stat.S_ISDIR(mode)):
+        raise OutputError(f"{what} {path}: is {kind}, left untouched; {_ALLOWED}")
+
+
+def check_output(path: str | Path, what: str = "output") -> Path:
+    """The output rule (see the module docstring): ``path`` is a regular file or absent
+    (:func:`refuse_special`), and its directory exists (created if missing) and is a
+    directory.  Whether the directory takes a file is learnt by creating the temporary,
+    which gives the real cause (root passes every permission test)."""
+    path = Path(path)
+    refuse_special(path, what)
+    parent = path.parent
+    try:
+        parent.mkdir(parents=True, exist_ok=True)
+    except FileExistsError:
+        raise OutputError(f"{what} {path}: {parent} (or a folder above it) is not a "
+                          f"directory; {_ALLOWED}") from None
+    except OSError as exc:
+        raise output_failure(parent, exc, f"directory of {what} {path}") from None
+    return path
+
+
+def output_failure(path: str | Path, exc: OSError, what: str = "output") -> OutputError:
+    """One line for a failed write of ``path``: its cause by errno, and what to do."""
+    path = Path(path)
+    where = path.parent if str(path.parent) else Path(".")
+    code = exc.errno
+    name = errno.errorcode.get(code, str(code))
+    if code == errno.ENOSPC:
+        cause = f"no space left on {where} (ENOSPC); free space and run again"
+    elif code == getattr(errno, "EDQUOT", None):
+        cause = f"disk quota exceeded on {where} (EDQUOT); free space and run again"
+    elif code == errno.EROFS:
+        cause = f"{where} is on a read-only file system (EROFS); {_ALLOWED}"
+    elif code == errno.EFBIG:
+        import resource
+
+        soft = resource.getrlimit(resource.RLIMIT_FSIZE)[0]
+        limit = ("unlimited" if soft == resource.RLIM_INFINITY else f"{soft} bytes")
+        cause = (f"file too large (EFBIG): the process's file-size limit (ulimit -f: "
+                 f"{limit}) or the file system's maximum; raise it or write elsewhere")
+    elif code in (errno.EACCES, errno.EPERM):
+        cause = f"permission denied in {where} ({name}); {_ALLOWED}"
+    elif code == errno.ENOENT and where.is_dir():
+        cause = (f"{where} takes no new files (ENOENT: a virtual file system such as "
+                 f"/proc?); {_ALLOWED}")
+    else:
+        cause = f"{os.strerror(code) if code else exc} ({name}); {_ALLOWED}"
+    return OutputError(f"{what} {path}: cannot be written: {cause}; nothing was written")
+
+
+@lru_cache(maxsize=1)
+def _writer_host() -> str:
+    """This machine and pid namespace in a temporary's name: a pid means something only
+    on the host and in the namespace that issued it."""
+    host = "".join(c if c.isalnum() or c == "-" else "-" for c in socket.gethostname())
+    try:
+        ns = os.readlink("/proc/self/ns/pid").strip("pid:[]")
+    except OSError:
+        ns = "0"
+    return f"{host or 'host'}.{ns}"
+
+
+def temporary_path(path: str | Path) -> Path:
+    """A fresh temporary name beside ``path``: ``.<name>.<host>.<pidns>.<pid>.<token>.part``."""
+    path = Path(path)
+    return path.parent / (f".{path.name}.{_writer_host()}.{os.getpid()}."
+                          f"{secrets.token_hex(4)}.part")
+
+
+def _stale(temporary: Path, target: Path) -> bool:
+    """Whether ``temporary`` (a ``.<target>.*.part`` file) provably has no live writer:
+    its name says this host and pid namespace and a pid that no longer runs.  Any other
+    name (another host, an older geardyn's random name) is left alone."""
+    middle = temporary.name[len(f".{target.name}."):-len(".part")]
+    host, _, rest = middle.rpartition(".")        # rest: the token
+    host, _, pid = host.rpartition(".")
+    if host != _writer_host() or not pid.isdigit() or not rest or int(pid) == os.getpid():
+        return False
+    try:
+        os.kill(int(pid), 0)
+    except ProcessLookupError:
+        return True
+    except OSError:   # EPERM: it runs, as another user
+        return False
+    return False
+
+
+def remove_stale_temporaries(path: str | Path) -> list[Path]:
+    """Remove the temporaries of ``path`` left by writers that were killed (SIGKILL,
+    power loss) and returns them; a live writer's temporary is never touched."""
+    path = Path(path)
+    removed = []
+    for temporary in path.parent.glob(f".{_glob_escape(path.name)}.*.part"):
+        if _stale(temporary, path):
+            temporary.unlink(missing_ok=True)
+            removed.append(temporary)
+    return removed
+
+
+def _glob_escape(name: str) -> str:
+    import glob
+
+    return glob.escape(name)
+
+
+def _errno_of_failed_write(temporary: Path) -> OSError | None:
+    """The errno behind a write that failed inside a library which reports none (netCDF:
+    "NetCDF: HDF error"): append zeros to the temporary until the kernel says why (a full
+    disk, a quota, the file-size limit) or ``_PROBE_BYTES`` fit; None then."""
+    block = bytes(1 << 20)
+    try:
+        fd = os.open(temporary, os.O_WRONLY | os.O_APPEND)
+    except OSError as exc:
+        return exc
+    try:
+        for _ in range(_PROBE_BYTES // len(block)):
+            os.write(fd, block)
+        os.fsync(fd)
+    except OSError as exc:
+        return exc
+    finally:
+        os.close(fd)
+    return None
+
+
+@contextmanager
+def atomic_output(path: str | Path, what: str = "output") -> Iterator[Path]:
+    """Write ``path`` atomically: yields a new, empty temporary file beside it (created
+    here, permissions of the umask) for the caller to fill; on success it is flushed to
+    disk and renamed onto ``path``, and killed writers' temporaries of ``path`` are removed
+    (:func:`remove_stale_temporaries`).  On any failure the temporary is removed and
+    ``path`` is as before; an ``OSError`` of the write becomes one
+    :class:`~geardyn.errors.OutputError` naming ``path`` and the cause."""
+    path = check_output(path, what)
+    temporary = temporary_path(path)
+    try:
+        os.close(os.open(temporary, os.O_WRONLY | os.O_CREAT | os.O_EXCL | os.O_CLOEXEC, 0o666))
+    except OSError as exc:
+        raise output_failure(path, exc, what) from None
+    try:
+        yield temporary
+        with open(temporary, "rb") as fh:
+            os.fsync(fh.fileno())
+        refuse_special(path, what)   # nothing took its place meanwhile
+        os.replace(temporary, path)
+    except OSError as exc:
+        temporary.unlink(missing_ok=True)
+        if isinstance(exc, OutputError) or exc.errno not in _ERRNOS:
+            raise
+        raise output_failure(path, exc, what) from None
+    except BaseException:
+        temporary.unlink(missing_ok=True)
+        raise
+    _fsync_dir(path.parent)
+    remove_stale_temporaries(path)
+
+
+def write_text(path: str | Path, text: str, what: str = "output") -> Path:
+    """Write ``text`` (UTF-8, newlines as given) to ``path`` by :func:`atomic_output`."""
+    with atomic_output(path, what) as temporary:
+        with open(temporary, "w", encoding="utf-8", newline="") as fh:
+            fh.write(text)
+    return Path(path)
 
 
 def data_digest(ds: xr.Dataset) -> str:
@@ -280,8 +488,7 @@ def write_dataset(ds: xr.Dataset, path: str | Path, *, title: str,
     for name, var in {**ds.coords, **ds.data_vars}.items():
         for key, value in var.attrs.items():
             _check_attr_value(f"variable '{name}'", key, value)
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
+    path = check_output(path)
 
     out = _encode_string_dims(ds.copy())
     for var in out.variables.values():
@@ -308,22 +515,20 @@ def write_dataset(ds: xr.Dataset, path: str | Path, *, title: str,
         out.attrs["date_created"] = stamp
     out.attrs[_DIGEST_ATTR] = data_digest(out)
 
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".part", dir=path.parent)
-    os.close(fd)
-    try:
-        out.to_netcdf(tmp, format="NETCDF4", engine="netcdf4", encoding=_encoding(out))
-        os.chmod(tmp, 0o666 & ~_umask())
-        with open(tmp, "rb") as fh:
-            os.fsync(fh.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-    _fsync_dir(path.parent)
-    # Temporaries of *this* target left by a writer that was SIGKILLed (a rule's output
-    # has one writer at a time, so any other one is stale).
-    for stale in path.parent.glob(f".{path.name}.*.part"):
-        stale.unlink(missing_ok=True)
+    with atomic_output(path) as tmp:
+        try:
+            out.to_netcdf(tmp, format="NETCDF4", engine="netcdf4", encoding=_encoding(out))
+        except (OSError, RuntimeError) as exc:
+            # netCDF-C reports a failed write as "NetCDF: HDF error" without its errno, or
+            # with a stale one (measured: EACCES for a full disk): a plain write finds it
+            cause = _errno_of_failed_write(tmp)
+            if cause is not None:
+                raise cause from None
+            if getattr(exc, "errno", None) in _ERRNOS:
+                raise
+            reason = " ".join(str(exc).split())[:200] or type(exc).__name__
+            raise OutputError(f"output {path}: cannot be written ({reason}); nothing was "
+                              "written") from None
     return path
 
 

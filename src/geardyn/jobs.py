@@ -8,8 +8,6 @@ body in :func:`workflow_job`.
 from __future__ import annotations
 
 import csv
-import os
-import tempfile
 from contextlib import contextmanager
 from pathlib import Path
 from typing import Any, Iterable, Mapping, Sequence
@@ -52,9 +50,11 @@ def open_inputs(inputs: Mapping[str, Any], *names: str) -> tuple:
 def write_csv(rows: Sequence[dict], path: str | Path,
               columns: Iterable[str] | None = None) -> Path:
     """Write dict rows as CSV atomically (columns: given, else the union in first-seen
-    order); floats with 6 significant digits so reruns give identical bytes."""
+    order); floats with 6 significant digits so reruns give identical bytes.  The path
+    follows the output rule of every writer (:func:`geardyn.io.atomic_output`)."""
+    from .io import atomic_output
+
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
     if columns is None:
         columns = list(dict.fromkeys(k for r in rows for k in r))
     columns = list(columns)
@@ -68,17 +68,12 @@ def write_csv(rows: Sequence[dict], path: str | Path,
             return str(int(v))
         return v
 
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".part", dir=path.parent)
-    try:
-        with os.fdopen(fd, "w", newline="", encoding="utf-8") as fh:
+    with atomic_output(path) as tmp:
+        with open(tmp, "w", newline="", encoding="utf-8") as fh:
             w = csv.DictWriter(fh, fieldnames=columns, lineterminator="\n")
             w.writeheader()
             for r in rows:
                 w.writerow({k: fmt(r.get(k, "")) for k in columns})
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
     return path
 
 
@@ -97,14 +92,16 @@ class StageOutputs(dict):
 def write_output(output: str, value, outputs: Mapping[str, str], *, config: Mapping,
                  solver: Mapping | None = None, **fields) -> None:
     """Write one result to ``outputs[output]`` if a path is given: a dataset with the
-    stage's title for it and its config as provenance, or text as it is."""
+    stage's title for it and its config as provenance, or text as it is (both atomic,
+    by the output rule of :func:`geardyn.io.atomic_output`)."""
     path = outputs.get(output)
     if not path:
         return
+    from .io import write_dataset, write_text
+
     if isinstance(value, str):
-        Path(path).write_text(value, encoding="utf-8")
+        write_text(path, value)
         return
-    from .io import write_dataset
 
     title = outputs.title(output, **fields) if isinstance(outputs, StageOutputs) else ""
     write_dataset(value, path, title=title, config=config, solver=solver)

@@ -82,9 +82,16 @@ class Stage:
     def run(self, config: Mapping, inputs: Mapping, outputs: Mapping, **options) -> Any:
         """Run the stage: ``outputs`` maps output names to paths (absent: not written);
         the entry point receives them with the declared titles
-        (:class:`geardyn.jobs.StageOutputs`)."""
+        (:class:`geardyn.jobs.StageOutputs`).  An output path naming a device, FIFO or
+        socket is refused before the computation, not after it
+        (:func:`geardyn.io.refuse_special`; a directory is some stages' output, so the
+        writers refuse it for a file)."""
+        from .io import refuse_special
         from .jobs import StageOutputs
 
+        for name, path in outputs.items():
+            if isinstance(path, (str, Path)) and str(path):
+                refuse_special(path, f"output {name}", directory_ok=True)
         titles = {k: o.title for k, o in self.outputs.items()}
         return self.function()(config, inputs, StageOutputs(outputs, titles), **options)
 
@@ -232,3 +239,4 @@ def stage_packages(package_dir: Path | None = None) -> tuple[str, ...]:
 def all_stages() -> list[Stage]:
     return [s for p in stage_packages()
             for s in importlib.import_module(f"{PACKAGE}.{p}.stage").STAGES]
+

@@ -4,12 +4,11 @@ JSON inputs and outputs (an evaluation, the refinement)."""
 from __future__ import annotations
 
 import json
-import os
-import tempfile
 from pathlib import Path
 from typing import Mapping
 
 from ..config import validate_config
+from ..io import write_text
 
 
 def validated(config: Mapping) -> dict:
@@ -27,14 +26,6 @@ def read_json(value):
 
 
 def write_json(payload, path: str | Path) -> None:
-    """Write JSON atomically (sorted keys: same content, same bytes)."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".part", dir=path.parent)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            fh.write(json.dumps(payload, indent=1, sort_keys=True, allow_nan=False) + "\n")
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    """Write JSON atomically (sorted keys: same content, same bytes), by the output rule
+    of every writer (:func:`geardyn.io.write_text`)."""
+    write_text(path, json.dumps(payload, indent=1, sort_keys=True, allow_nan=False) + "\n")

@@ -6,13 +6,13 @@ calibrated config (a complete config, validated by :mod:`geardyn.config`)."""
 
 from __future__ import annotations
 
-from pathlib import Path
 from typing import Mapping, Sequence
 
 import numpy as np
 import yaml
 
 from ..config import validate_config
+from ..io import write_text
 from ..jobs import write_csv
 from .jobs import read_json, validated
 from .design import design
@@ -134,7 +134,7 @@ def run_report(config, inputs, outputs, *, log=None, **_):
         write_csv(rows, outputs["evaluations"])
         write_csv(vs_paper_rows(cfg, refinement, design_evals), outputs["vs_paper"])
         write_csv(sens, outputs["sensitivity"])
-        Path(outputs["calibrated"]).write_text(text, encoding="utf-8")
+        write_text(outputs["calibrated"], text)
     if log:
         for name, fit in refinement["fits"].items():
             log.info("fit %s: %s", name, ", ".join(f"{k}={v}" for k, v in fit["best"]["values"].items()))

@@ -40,10 +40,14 @@ def panel_label(ax, letter: str) -> None:
 
 
 def save_figure(fig, paths: Iterable[str | Path], dpi: int = 300) -> None:
-    """Save ``fig`` to each path (format from the suffix) with fixed metadata."""
+    """Save ``fig`` to each path (format from the suffix) with fixed metadata, atomically
+    and by the output rule of every writer (:func:`geardyn.io.atomic_output`: a device
+    or a full disk is a one-line error, never a half-written figure)."""
+    from ..io import atomic_output
+
     for p in paths:
         p = Path(p)
-        p.parent.mkdir(parents=True, exist_ok=True)
         fmt = p.suffix.lstrip(".")
-        fig.savefig(p, format=fmt, dpi=dpi, metadata=_METADATA.get(fmt))
+        with atomic_output(p) as tmp:
+            fig.savefig(tmp, format=fmt, dpi=dpi, metadata=_METADATA.get(fmt))
     plt.close(fig)
