@@ -240,3 +240,21 @@ def all_stages() -> list[Stage]:
     return [s for p in stage_packages()
             for s in importlib.import_module(f"{PACKAGE}.{p}.stage").STAGES]
 
+
+def match_output(path: str) -> tuple[Stage, str, dict[str, str]] | None:
+    """The stage, output name and wildcards of a run-relative ``path`` (e.g.
+    ``datasets/bifurcation_fig09a.nc`` -> assemble_sweep, bifurcation, {sweep: fig09a}),
+    or None if no stage declares it; what tells the archive which config slice a
+    dataset must have been computed from (:meth:`Stage.config`)."""
+    import re
+
+    for stage in all_stages():
+        for name, output in stage.outputs.items():
+            pattern = "".join(f"(?P<{part[1:-1]}>[^/]+)" if part.startswith("{") else
+                              re.escape(part)
+                              for part in re.split(r"(\{\w+\})", output.path))
+            found = re.fullmatch(pattern, path)
+            if found:
+                return stage, name, found.groupdict()
+    return None
+

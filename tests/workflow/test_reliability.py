@@ -120,7 +120,7 @@ def test_archive_is_sha256sum_compatible(tmp_path):
 
 
 def test_archive_refuses_missing_inputs_and_leaves_nothing(tmp_path):
-    with pytest.raises(ArchiveError, match="figures/x.png <- "):
+    with pytest.raises(ArchiveError, match="archive member figures/x.png .*: no such file"):
         build_archive(tmp_path / "archive", {"figures/x.png": tmp_path / "nope.png"},
                       config={"run": "u"})
     assert list(tmp_path.iterdir()) == []
@@ -134,15 +134,17 @@ def test_verify_without_sums_names_the_directory(tmp_path, capsys):
 
 
 def test_archive_command_on_a_run_directory(tmp_path, capsys):
+    # (a complete run of a config, archived by the command: tests/archive/)
     run = _small_run(tmp_path)
     assert geardyn_main(["archive", str(run), "--set", "run=other"]) == 2
     assert "does not belong to the config's run 'other'" in capsys.readouterr().err
+    # the schema defaults' run needs the three intermediate datasets; one is here
     assert geardyn_main(["archive", str(run), "--set", "run=unit",
-                         "--requirements", str(tmp_path / "absent.txt")]) == 0
-    assert "archived 3 products" in capsys.readouterr().out
-    result = verify_archive(run / "archive")
-    assert result.ok and "intermediate/mesh_stiffness.nc" in result.verified
-    assert "envs/requirements.txt" not in result.verified  # absent file: skipped
+                         "--requirements", str(tmp_path / "absent.txt")]) == 2
+    err = capsys.readouterr().err
+    assert ("dataset(s) of the config missing: intermediate/fractal_backlash.nc, "
+            "intermediate/friction_table.nc") in err and len(err.splitlines()) == 1
+    assert not (run / "archive").exists()
 
 
 def test_describe_dataset_lists_units_and_long_names(tmp_path, capsys):

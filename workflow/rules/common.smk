@@ -146,20 +146,11 @@ def report_item(path, name):
 # ---- archive ----------------------------------------------------------------------
 def archive_datasets():
     """The dataset paths of this config that the workflow can produce (stage outputs
-    under intermediate/ and datasets/, one per sweep or case where templated)."""
-    names = []
-    for path in STAGE_OUTPUTS.values():
-        if not path.startswith(("intermediate/", "datasets/")):
-            continue
-        if "{sweep}" in path:
-            names += [path.format(sweep=s) for s in SWEEPS]
-        elif "{case}" in path:
-            names += [path.format(case=c) for c in CASES]
-        elif "{map}" in path:
-            continue   # maps are not in `all` and not archived (docs/maps.md)
-        else:
-            names.append(path)
-    paths = [f"{OUT}/{n}" for n in names]
+    under intermediate/ and datasets/, one per sweep or case where templated; the list
+    `geardyn archive` checks a run directory against: geardyn.archive.stage)."""
+    from geardyn.archive.stage import archive_datasets as datasets
+
+    paths = [f"{OUT}/{n}" for n in datasets(config)]
     return [p for p in paths
             if any(r.name != "archive" and r.is_producer(p) for r in workflow.rules)]
 
