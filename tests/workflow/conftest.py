@@ -104,6 +104,12 @@ def snakemake_run():
 
 
 @pytest.fixture(scope="session")
+def workflow_env(workflow_repo) -> dict[str, str]:
+    """:func:`copy_env` of the repository copy, for tests that start processes of their own."""
+    return copy_env(workflow_repo)
+
+
+@pytest.fixture(scope="session")
 def workflow_repo(tmp_path_factory, repo_copier) -> Path:
     """The temporary repository copy.  For local iteration, GEARDYN_WORKFLOW_COPY=<dir>
     reuses a copy made earlier (its reference run is then up to date; the runs that
