@@ -48,6 +48,7 @@ the same data and attributes.
 from __future__ import annotations
 
 import errno
+import glob
 import hashlib
 import json
 import os
@@ -371,20 +372,14 @@ def _stale(temporary: Path, target: Path) -> bool:
 
 def remove_stale_temporaries(path: str | Path) -> list[Path]:
     """Remove the temporaries of ``path`` left by writers that were killed (SIGKILL,
-    power loss) and returns them; a live writer's temporary is never touched."""
+    power loss) and return them; a live writer's temporary is never touched."""
     path = Path(path)
     removed = []
-    for temporary in path.parent.glob(f".{_glob_escape(path.name)}.*.part"):
+    for temporary in path.parent.glob(f".{glob.escape(path.name)}.*.part"):
         if _stale(temporary, path):
             temporary.unlink(missing_ok=True)
             removed.append(temporary)
     return removed
-
-
-def _glob_escape(name: str) -> str:
-    import glob
-
-    return glob.escape(name)
 
 
 def _errno_of_failed_write(temporary: Path) -> OSError | None:

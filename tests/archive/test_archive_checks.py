@@ -338,3 +338,19 @@ def test_a_missing_key_or_signers_file_is_one_line(run, built, tmp_path):
     one_line_error(archive(run, "--sign", tmp_path / "nokey"), "--sign", "no such key file")
     one_line_error(geardyn("verify-archive", built, "--signature", tmp_path / "none"),
                    "--signature", "no such file")
+
+
+def test_an_archive_on_a_full_disk_is_one_line_and_leaves_nothing(run, tmp_path):
+    folder = tmp_path / "full"
+    folder.mkdir()
+    mounted = subprocess.run(["mount", "-t", "tmpfs", "-o", "size=64k", "tmpfs", str(folder)],
+                             capture_output=True, text=True)
+    if mounted.returncode != 0:
+        pytest.skip(f"cannot mount a tmpfs here ({mounted.stderr.strip()}): needs root with "
+                    "CAP_SYS_ADMIN")
+    try:   # the run's datasets are ~0.5 MB: they do not fit in 64 KiB (a real ENOSPC)
+        one_line_error(archive(run, "--out", folder / "archive"), str(folder / "archive"),
+                       "no space left on")
+        assert list(folder.iterdir()) == []
+    finally:
+        subprocess.run(["umount", str(folder)], check=True)
