@@ -101,6 +101,8 @@ class GearModel:
     friction_sliding: str = "rigid"   # sign of friction: rigid kinematics or dynamic sliding
     sliding_velocity_scale: float = 1.0  # v̄_ε = v_ε/(b_c ω_n) of the regularised sign
     support_axis_angle: float = 0.0   # β, rad: support axes against (LOA, friction direction)
+    # diagnostic factor g on the friction forces and moments (friction.gain; 1 = the model)
+    friction_gain: float = 1.0
 
     @property
     def uses_variant_kernel(self) -> bool:
@@ -201,6 +203,8 @@ class GearModel:
             friction_sliding=config["friction"]["sliding"],
             sliding_velocity_scale=config["friction"]["sliding_velocity_scale"] / (b_c * omega_n),
             support_axis_angle=math.radians(dyn["support_axis_angle"]),
+            # a slice without the key is a model without a gain (dynamics.slices.model_config)
+            friction_gain=config["friction"].get("gain", 1.0),
         )
         return model.with_scalar("mesh_damping_ratio", dyn["mesh_damping_ratio"])
 
@@ -253,6 +257,8 @@ class GearModel:
             "input_torque_N_m": self.input_torque,
             "contact_ratio": self.pair.contact_ratio,
         }
+        if self.friction_gain != 1.0:   # recorded only where it acts
+            g["friction_gain"] = self.friction_gain
         for name, s in (("pinion_x", self.support_pinion_x), ("pinion_y", self.support_pinion_y),
                         ("gear_x", self.support_gear_x), ("gear_y", self.support_gear_y)):
             g[f"support_stiffness_{name}"] = s.stiffness

@@ -252,14 +252,19 @@ def friction_terms(model: GearModel, phi: np.ndarray,
 
 
 def friction_magnitudes(model: GearModel, phi: np.ndarray, shares: np.ndarray) -> np.ndarray:
-    """μ_j(φ) ≥ 0 per pair: μ0 (Coulomb) or the EHL table (docs/model.md#friction)."""
+    """g μ_j(φ) ≥ 0 per pair (1): μ0 (Coulomb) or the EHL table (docs/model.md#friction),
+    times the diagnostic gain g (``friction.gain``, default 1: 1.0 × μ is μ to the bit).
+    Every friction force and moment of every kernel (Γ, S of eq. (37) and the friction
+    models' c_j μ_j) is built from these, and μ0 enters nowhere else but the
+    friction-dependent stiffness, so with Coulomb friction g at μ0 is the model at
+    μ0' = g μ0 exactly (docs/model.md#friction-gain)."""
     if model.friction_model != "ehl":
-        return np.full_like(shares, model.friction_coefficient)
+        return np.full_like(shares, model.friction_gain * model.friction_coefficient)
     from ..friction.table import mu_along_path
 
     nominal = model.input_torque / model.base_radius_pinion / model.pair.face_width
-    return mu_along_path(model.friction_table, model.pair, pinion_speed(model), phi,
-                         shares * nominal)
+    return model.friction_gain * mu_along_path(model.friction_table, model.pair,
+                                               pinion_speed(model), phi, shares * nominal)
 
 
 def backlash(model: GearModel, phi: np.ndarray) -> np.ndarray:

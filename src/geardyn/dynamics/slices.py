@@ -45,8 +45,9 @@ def model_inputs(config: Mapping) -> tuple[str, ...]:
 def model_config(config: Mapping) -> dict:
     """The config an integration depends on, and nothing else (its rule params): the
     model sections and ``solver``; of ``backlash`` the W–M settings only when the model
-    is fractal; of ``friction`` the law, μ0 and the friction model's sign (an EHL table
-    arrives as a dataset)."""
+    is fractal; of ``friction`` the law, μ0, the friction model's sign (an EHL table
+    arrives as a dataset) and the diagnostic ``gain`` only where it is not 1, so a study
+    at the default has the slice, the params and the provenance it had without the key."""
     out = subtree(config, "gear", "material", "operating", "dynamics", "solver")
     b = subtree(config, "backlash")["backlash"]
     out["backlash"] = b if b["model"] != "constant" else {
@@ -54,6 +55,8 @@ def model_config(config: Mapping) -> dict:
     f = config["friction"]
     out["friction"] = {k: f[k] for k in ("model", "coefficient", "sliding",
                                          "sliding_velocity_scale")}
+    if f.get("gain", 1.0) != 1.0:
+        out["friction"]["gain"] = f["gain"]
     return out
 
 

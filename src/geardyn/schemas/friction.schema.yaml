@@ -9,6 +9,7 @@ properties:
     default: coulomb
     description: Friction law used by the dynamics. coulomb = μ0 with direction reversal at the pitch point, eq. (11)-(12) (the paper's sweeps); ehl = per speed Ω, μ_j(φ) interpolated from the friction table at each pair's slide-to-roll ratio, entrainment speed and nominal load (docs/model.md#friction), with the same reversal; μ0 is then unused.
   coefficient: {type: number, minimum: 0, maximum: 2, unit: "1", default: 0.05, description: Coulomb friction coefficient magnitude μ0 (swept in Fig. 13).}
+  gain: {type: number, minimum: 0, maximum: 100, unit: "1", default: 1.0, description: "Diagnostic, not a physical model - a factor g on every friction force and moment of the dynamics (g μ_j; the friction table, Fig. 6 and the friction-dependent stiffness stay at μ). With Coulomb friction and the friction-free stiffness, g at μ0 is exactly the model at μ0' = g μ0. It measures how much stronger friction would have to be for the paper's friction effect (target friction_gain, docs/model.md#friction-gain); 1 = the model."}
   sliding:
     type: string
     enum: [rigid, dynamic]
