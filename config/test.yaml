@@ -90,3 +90,7 @@ calibration:
     mesh_damping_mass:
       choices: {equivalent: [dynamics.mesh_damping_mass=equivalent], translational: [dynamics.mesh_damping_mass=translational]}
       source: "the two readings of eq. (5)"
+
+# The friction-gain measurement (docs/model.md#friction-gain), tiny: two gains.
+accounting:
+  friction_gain: {gains: [1.0, 4.0]}

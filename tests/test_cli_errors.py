@@ -62,6 +62,11 @@ CASES = [
      ["--variant", "nosuch", "model_variants.variants", "allowed: current"]),
     ([*EHL, "--slide-roll", "-5"], ["--slide-roll", "-5", "-2 <= S_r <= 2"]),
     ([*EHL[:2], "-1", *EHL[3:]], ["load_per_width", "-1"]),
+    # config/test.yaml: accounting.friction_gain.gains [1.0, 4.0]
+    (["friction-gain", "--config", TEST_CONFIG, "--gain", "3", "--out", "{d}/g"],
+     ["friction gain 3.0", "accounting.friction_gain.gains", "allowed: 1, 4"]),
+    (["paper-accounting", "--config", TEST_CONFIG, "--results", "{d}/norun", "--out",
+      "{d}/a.csv"], ["--results", "norun", "regimes_vs_paper.csv is missing"]),
     (["describe-dataset", "{d}/missing.nc"], ["missing.nc", "no such file"]),
     (["verify-archive", "{d}"], ["SHA256SUMS"]),
 ]

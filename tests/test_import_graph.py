@@ -17,7 +17,7 @@ LAYERS = (
     ("geardyn.dynamics",),
     ("geardyn.analysis",),
     ("geardyn.continuation", "geardyn.maps", "geardyn.calibration", "geardyn.model_variants",
-     "geardyn.archive"),
+     "geardyn.archive", "geardyn.accounting"),
     ("geardyn.plotting",),
     ("geardyn.commands", "geardyn.cli", "geardyn.precompile", "*.cli"),
 )

@@ -165,7 +165,8 @@ def test_params_are_canonical_whatever_the_key_order_and_number_spelling():
     for stage in STAGES:
         wildcards = {"sweep": next(iter(config["sweeps"])), "case": next(iter(config["cases"])),
                      "variant": next(iter(config["model_variants"]["variants"])),
-                     "map": next(iter(config["maps"]), None), "point": 0}
+                     "map": next(iter(config["maps"]), None), "point": 0,
+                     "gain": config["accounting"]["friction_gain"]["gains"][0]}
         if stage.name in ("map_tile", "assemble_map") and wildcards["map"] is None:
             continue
         a = stage.config(config, **wildcards)

@@ -17,7 +17,7 @@ from .precompile import PARTS
 
 # The stage packages whose cli.py contributes commands, in the order of the help text.
 COMMAND_PACKAGES = ("dynamics", "analysis", "stiffness", "friction", "backlash", "archive",
-                    "continuation", "maps", "calibration", "model_variants")
+                    "continuation", "maps", "calibration", "model_variants", "accounting")
 
 
 class _Parser(argparse.ArgumentParser):

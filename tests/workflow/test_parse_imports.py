@@ -19,6 +19,11 @@ from geardyn.calibration.stage import point_name
 from geardyn.plotting.labels import scalars_label
 from geardyn.maps.grid import sweeps_in_plane, tiles
 import geardyn.model_variants.study  # model_variants.smk validates every variant
+from geardyn.accounting.friction_gain import gain_name, gain_slice  # accounting.smk checks a gain
+from pathlib import Path
+import geardyn
+from geardyn.config import load_config
+gain_slice(load_config(Path(geardyn.__file__).parents[2] / "config" / "test.yaml"), 1.0)
 for stage in all_stages():
     stage.code_digest()
 print(" ".join(m for m in ("numba", "xarray", "scipy", "matplotlib") if m in sys.modules))
@@ -50,11 +55,13 @@ from geardyn.maps.assemble import run_assemble_map
 from geardyn.archive.bundle import run_archive
 from geardyn.model_variants.table import run_model_variants_table
 from geardyn.calibration.report import run_report
+from geardyn.accounting.table import run_paper_accounting
+from geardyn.accounting.gain_table import run_friction_gain_table
 from geardyn.dynamics.slices import LABELS, solver_settings
 from geardyn.dynamics.sweep import assemble, by_parameter
 from geardyn.analysis.record_extension import with_indicators
 import geardyn.plotting.bifurcation, geardyn.plotting.panels, geardyn.plotting.maps
-import geardyn.plotting.model_variants, geardyn.plotting.calibration
+import geardyn.plotting.model_variants, geardyn.plotting.calibration, geardyn.plotting.accounting
 solver_settings({"solver": {"steps_per_period": 256}})
 print("numba" if "numba" in sys.modules else "")
 """

@@ -133,6 +133,10 @@ REPORT_ITEMS = {
     "regimes_vs_paper": ("Tables", "Figs. 09, 11, 13", "the paper's regime statements beside ours"),
     "indicator_disagreements": ("Tables", "Figs. 09, 11, 13",
                                 "values whose regime indicators disagree"),
+    "paper_accounting": ("Tables", "Figs. 08-14, Table 1",
+                         "every number of the paper: default, fits, reach, verdict"),
+    "paper_accounting_figure": ("Figures", "Figs. 08-14, Table 1",
+                                "every number of the paper against what the model reaches"),
 }
 
 

@@ -1,6 +1,8 @@
 """The paper's reported regime intervals (docs/model.md#paper-results table, from the paper's prose on
 Figs. 9, 11 and 13: paper.txt lines on "From Figure 9(a)" … "From Figure 13(c)"), encoded
-as data, and their comparison with ours (``tables/regimes_vs_paper.csv``).
+as data, and their comparison with ours (``tables/regimes_vs_paper.csv``); the regimes the
+paper reports at the single values of Figs. 10, 12 and 14 (:data:`CASE_STATEMENTS`, read
+by the accounting, docs/accounting.md).
 
 Each statement has a ``kind``:
 
@@ -118,6 +120,57 @@ PAPER_STATEMENTS: tuple[Statement, ...] = tuple(
         ("sequence", "multi>P3>P2", 0.55, None, "at mu0 = 0.55: multi-periodic, then 3P, then 2P"),
     ])
 )
+
+
+@dataclass(frozen=True)
+class CaseStatement:
+    """The regime the paper reports at one parameter value, a panel of Figs. 10, 12, 14
+    (the config's ``cases``).  ``sweep`` names the Fig. 9/11/13 panel ('fig09b') whose
+    sweep holds the case's other parameters, so ours is read from it; ``regime`` a class of
+    :data:`CLASSES` or a '+'-joined union ('QP+chaos': aperiodic); ``value`` in the
+    display unit of ``parameter``; ``conflicts_with`` the statement of another figure it
+    contradicts, and why ('' = none)."""
+
+    figure: str
+    panel: str
+    case: str
+    parameter: str
+    value: float
+    regime: str
+    text: str
+    sweep: str
+    conflicts_with: str = ""
+
+
+def _c(fig, case, parameter, sweep, rows):
+    return [CaseStatement(fig, panel, case, parameter, value, regime, text, sweep, *more)
+            for panel, value, regime, text, *more in rows]
+
+
+CASE_STATEMENTS: tuple[CaseStatement, ...] = tuple(
+    _c("fig10", "mu0 = 0.05, b_h = 40 um", "omega", "fig09b", [
+        ("a", 1.00, "P1", "one-periodic at Omega = 1.00"),
+        ("b", 1.79, "QP+chaos", "aperiodic at Omega = 1.79"),
+        ("c", 1.96, "QP+chaos", "aperiodic at Omega = 1.96"),
+        ("d", 2.00, "QP", "quasi-periodic at Omega = 2.00",
+         "fig09b chaos interval [1.99, 2.62]: Fig. 9b reports chaos at Omega = 2.00 for the "
+         "same mu0 = 0.05"),
+        ("e", 2.61, "chaos", "chaotic at Omega = 2.61, sidebands around the mesh frequency"),
+        ("f", 2.82, "P1", "back to one-periodic at Omega = 2.82"),
+    ])
+    + _c("fig12", "mu0 = 0, Omega = 2.4", "half_backlash", "fig11a", [
+        ("a", 2.0, "P1", "one-periodic at b_h = 2 um"),
+        ("b", 11.0, "P2", "two-periodic at b_h = 11 um"),
+        ("c", 16.0, "chaos", "chaos at b_h = 16 um"),
+    ])
+    + _c("fig14", "zeta = 0.05, Omega = 2.4", "friction_coefficient", "fig13a", [
+        ("a", 0.46, "chaos", "chaotic at mu0 = 0.46"),
+        ("b", 0.66, "periodic", "periodic at mu0 = 0.66"),
+        ("c", 0.69, "chaos", "chaotic again at mu0 = 0.69"),
+    ])
+)
+"""The paper's prose on the panels of Figs. 10, 12 and 14 (the captions of
+workflow/report/fig10.rst, fig12.rst, fig14.rst), at the config's case values."""
 
 
 def paper_statements(figure: str | None = None, panel: str | None = None) -> list[Statement]:
@@ -266,5 +319,6 @@ def coexistence_intervals(parameter_values_si, response_up, response_down, *,
     return [(float(v[i]), float(v[j])) for i, j in runs(differ)]
 
 
-__all__ = ["SOURCE", "CLASSES", "PAPER_STATEMENTS", "Statement", "paper_statements",
+__all__ = ["SOURCE", "CLASSES", "PAPER_STATEMENTS", "Statement", "CASE_STATEMENTS",
+           "CaseStatement", "paper_statements",
            "compare", "comparison_rows", "coexistence_intervals", "paper_regimes"]

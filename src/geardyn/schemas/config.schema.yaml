@@ -30,3 +30,4 @@ properties:
   model_variants: {$ref: model_variants.schema.yaml, default: {}}
   maps: {$ref: maps.schema.yaml, default: {}}
   calibration: {$ref: calibration.schema.yaml, default: {}}
+  accounting: {$ref: accounting.schema.yaml, default: {}}
