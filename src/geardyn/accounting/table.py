@@ -325,7 +325,9 @@ def friction_gain_detail(gains: Sequence[Mapping]) -> dict:
         text = (f"no g of the grid within tolerance; the shift passes the paper's from "
                 f"g = {float(reached['gain']):g} ({shifts})")
     else:
-        text = f"no g up to {float(top['gain']):g} moves the onset by the paper's amount ({shifts})"
+        text = (f"no g up to {float(top['gain']):g} moves the onset by the paper's amount "
+                f"({shifts}); |W_friction|/W_damping {float(top['friction_to_damping']):.3g} "
+                f"at g = {float(top['gain']):g}")
     pick = hit or reached
     return {"friction_gain": None if hit is None else float(hit["gain"]),
             "friction_work_fraction": None if pick is None else float(pick["friction_to_damping"]),
