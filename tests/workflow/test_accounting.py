@@ -1,6 +1,6 @@
-"""`snakemake paper_accounting` on config/test.yaml (docs/accounting.md), on the session's
-reference run (the study is there; this adds the tiny calibration, two friction gains of
-two tiny sweeps and the table, about a minute): a row and a verdict for every statement
+"""`snakemake paper_accounting` on config/test.yaml (docs/accounting.md), on a copy of the
+session's reference run (the study is there; this adds the tiny calibration, two friction
+gains of two tiny sweeps and the table, about a minute): a row and a verdict for every statement
 of Figs. 9, 11 and 13 (geardyn.analysis.paper_regimes) and every case statement, summary
 counts consistent with the rows, the friction-gain table with g = 1 equal to the study's
 own onsets, the figure, and the report built for the target with both and their captions."""
@@ -9,6 +9,7 @@ from __future__ import annotations
 import csv
 import json
 import re
+import shutil
 
 import pytest
 
@@ -25,8 +26,14 @@ def _csv(path):
 
 @pytest.fixture(scope="module")
 def accounting(workflow_repo, reference_run, snakemake_run):
-    snakemake_run(workflow_repo, "paper_accounting", run=reference_run.name)
-    return reference_run
+    """results/accounting: the reference run's products copied (mtimes kept; without
+    Snakemake metadata they count as up to date), then `snakemake paper_accounting`, so
+    the reference run itself stays the products of `all archive`."""
+    run = workflow_repo / "results" / "accounting"
+    if not run.exists():
+        shutil.copytree(reference_run, run, symlinks=True)
+    snakemake_run(workflow_repo, "paper_accounting", run=run.name)
+    return run
 
 
 def test_every_statement_of_figures_9_11_13_has_a_row_and_a_verdict(accounting):

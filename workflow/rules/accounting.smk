@@ -6,19 +6,24 @@ from geardyn.accounting.friction_gain import gain_name
 
 GAIN_CONFIG = config["accounting"]["friction_gain"]
 GAINS = [gain_name(g) for g in GAIN_CONFIG["gains"]]
+# The measurement repeats speed sweeps of the config with a chaos onset of the paper; a
+# config without them (a user's own study, a relabelled panel) has no measurement, and
+# asking for the target says why (a one-line error, as for the calibration).
 GAIN_SWEEPS_MISSING = [s for s in (*GAIN_CONFIG["sweeps"], GAIN_CONFIG["reference"])
                        if s not in SWEEPS]
-if not GAIN_SWEEPS_MISSING:
-    # a gain sweep without a chaos onset of the paper is a one-line error before any job
+GAIN_ERROR = (f"key accounting.friction_gain: {' '.join(GAIN_SWEEPS_MISSING)} not among the "
+              "sweeps of this config; name speed sweeps of the config there"
+              if GAIN_SWEEPS_MISSING else "")
+if not GAIN_ERROR:
     try:
         STAGES["friction_gain"].config(config, gain=GAIN_CONFIG["gains"][0])
     except ConfigError as _exc:
-        sys.exit(f"Error: {_exc}")
+        GAIN_ERROR = str(_exc)
 GAIN_FILES = {g: [stage_output("friction_gain", "gain_sweep").format(gain=g, sweep=s)
                   for s in GAIN_CONFIG["sweeps"]] for g in [*GAINS, "{gain}"]}
 
 
-if not GAIN_SWEEPS_MISSING:
+if not GAIN_ERROR:
 
     rule friction_gain_sweeps:
         message:
@@ -79,13 +84,12 @@ else:
         message:
             "Friction gain: not available for this config"
         params:
-            missing=" ".join(GAIN_SWEEPS_MISSING),
+            error=GAIN_ERROR,
         shell:
-            "echo 'geardyn: key accounting.friction_gain: {params.missing} not among the "
-            "sweeps of this config; name speed sweeps of the config there' >&2; exit 2"
+            "echo 'geardyn: {params.error}' >&2; exit 2"
 
 
-if not GAIN_SWEEPS_MISSING and not CALIBRATION_SWEEPS_MISSING:
+if not GAIN_ERROR and not CALIBRATION_SWEEPS_MISSING:
 
     rule paper_accounting_table:
         message:
@@ -153,7 +157,7 @@ else:
         message:
             "Paper accounting: not available for this config"
         params:
-            missing=" ".join([*GAIN_SWEEPS_MISSING, *CALIBRATION_SWEEPS_MISSING]),
+            error=GAIN_ERROR or (f"key calibration.sweeps: {' '.join(CALIBRATION_SWEEPS_MISSING)} "
+                                 "not among the sweeps of this config"),
         shell:
-            "echo 'geardyn: keys accounting.friction_gain, calibration.sweeps: {params.missing} "
-            "not among the sweeps of this config' >&2; exit 2"
+            "echo 'geardyn: {params.error}' >&2; exit 2"
