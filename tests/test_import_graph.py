@@ -17,7 +17,7 @@ LAYERS = (
     ("geardyn.dynamics",),
     ("geardyn.analysis",),
     ("geardyn.continuation", "geardyn.maps", "geardyn.basins", "geardyn.calibration",
-     "geardyn.model_variants", "geardyn.archive"),
+     "geardyn.model_variants", "geardyn.archive", "geardyn.accounting"),
     ("geardyn.plotting",),
     ("geardyn.commands", "geardyn.api", "geardyn.cli", "geardyn.precompile", "geardyn.configfiles",
      "*.cli"),

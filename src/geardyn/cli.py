@@ -17,7 +17,8 @@ from .precompile import PARTS
 
 # The stage packages whose cli.py contributes commands, in the order of the help text.
 COMMAND_PACKAGES = ("dynamics", "analysis", "stiffness", "friction", "backlash", "archive",
-                    "continuation", "maps", "basins", "calibration", "model_variants")
+                    "continuation", "maps", "basins", "calibration", "model_variants",
+                    "accounting")
 
 
 class _Parser(argparse.ArgumentParser):

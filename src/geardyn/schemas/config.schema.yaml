@@ -36,3 +36,4 @@ properties:
   maps: {$ref: maps.schema.yaml, default: {}}
   basins: {$ref: basins.schema.yaml, default: {}}
   calibration: {$ref: calibration.schema.yaml, default: {}}
+  accounting: {$ref: accounting.schema.yaml, default: {}}
