@@ -31,6 +31,8 @@ from geardyn.io import (read_dataset, remove_stale_temporaries, temporary_path, 
                         write_text)
 from geardyn.jobs import StageOutputs, write_csv, write_output
 
+from support.refusals import one_line_error
+
 ROOT = Path(__file__).resolve().parents[1]
 TEST_CONFIG = str(ROOT / "config" / "test.yaml")
 ENV = {**os.environ, "PYTHONPATH": os.pathsep.join([str(ROOT / "src"),
@@ -44,16 +46,6 @@ def geardyn(*args, preexec_fn=None):
     return subprocess.run([sys.executable, "-m", "geardyn.cli", *map(str, args)],
                           capture_output=True, text=True, env=ENV, cwd=ROOT, timeout=300,
                           preexec_fn=preexec_fn)
-
-
-def one_line_error(res, *words) -> str:
-    assert res.returncode == 2, (res.returncode, res.stderr[-2000:])
-    assert "Traceback" not in res.stderr, res.stderr
-    lines = res.stderr.strip().splitlines()
-    assert len(lines) == 1, res.stderr
-    for w in words:
-        assert w in lines[0], lines[0]
-    return lines[0]
 
 
 def dataset(n: int = 8) -> xr.Dataset:

@@ -31,6 +31,7 @@ import pytest
 
 from geardyn.archive.bundle import MANIFEST, SIGNATURE, SUMS, verify_archive
 from geardyn.cli import main as geardyn_main
+from support.refusals import one_line_error
 
 ROOT = Path(__file__).resolve().parents[2]
 CONFIG = ["--config", str(ROOT / "config" / "test.yaml"), "--set", "sweeps={}",
@@ -44,16 +45,6 @@ DATASETS = ("intermediate/fractal_backlash.nc", "intermediate/friction_table.nc"
 def geardyn(*args, timeout=300):
     return subprocess.run([sys.executable, "-m", "geardyn.cli", *map(str, args)],
                           capture_output=True, text=True, env=ENV, cwd=ROOT, timeout=timeout)
-
-
-def one_line_error(res, *words, status=2) -> str:
-    assert res.returncode == status, (res.returncode, res.stdout[-1500:], res.stderr[-1500:])
-    assert "Traceback" not in res.stderr, res.stderr
-    lines = res.stderr.strip().splitlines()
-    assert len(lines) == 1, res.stderr
-    for w in words:
-        assert w in lines[0], lines[0]
-    return lines[0]
 
 
 @pytest.fixture(scope="module")

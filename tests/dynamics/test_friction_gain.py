@@ -80,12 +80,9 @@ def test_the_friction_dependent_stiffness_stays_at_mu0():
 def test_ehl_friction_is_scaled_by_the_gain():
     from geardyn.friction.table import build_friction_table
 
-    small = ["dynamics.mesh_stiffness.source=rectangular", "dynamics.load_sharing=linear",
-             "friction.model=ehl", "friction.table.slide_roll=[0.0, 0.5, 2.0]",
-             "friction.table.entrainment_speed=[1.0, 4.0, 12.0]",
-             "friction.table.load_per_width=[30000.0, 200000.0]",
-             "friction.table.radius_points=2", "friction.table.path_points=21"]
-    config = load_config(None, small)
+    from support.refusals import SMALL_EHL
+
+    config = load_config(None, SMALL_EHL)
     base = GearModel.from_config(config, friction_table=build_friction_table(config, workers=1))
     ta, tg = _tables(base), _tables(dataclasses.replace(base, friction_gain=2.5))
     assert np.abs(ta[..., tables.Q_FRICTION]).max() > 0.01           # EHL mu ~ 0.04

@@ -67,12 +67,9 @@ def test_a_batch_of_speeds_with_ehl_friction_reads_the_table_per_speed():
     from geardyn.dynamics.parameters import GearModel
     from geardyn.friction.table import build_friction_table
 
-    small = ["dynamics.mesh_stiffness.source=rectangular", "dynamics.load_sharing=linear",
-             "friction.model=ehl", "friction.table.slide_roll=[0.0, 0.5, 2.0]",
-             "friction.table.entrainment_speed=[1.0, 4.0, 12.0]",
-             "friction.table.load_per_width=[30000.0, 200000.0]",
-             "friction.table.radius_points=2", "friction.table.path_points=21"]
-    config = load_config(None, small)
+    from support.refusals import SMALL_EHL
+
+    config = load_config(None, SMALL_EHL)
     base = GearModel.from_config(config, friction_table=build_friction_table(config, workers=1))
     models = [base.with_scalar("omega", w) for w in (0.6, 1.9, 3.2)]
     _assert_batch_is_per_model(models)
