@@ -1,5 +1,5 @@
 """examples/own_gear.py runs on the test config and draws its figure (the other example,
-on a finished run's datasets, is in tests/workflow/test_examples.py)."""
+on a finished run's datasets, is in tests/workflow/test_explore_datasets_example.py)."""
 
 import subprocess
 import sys
