@@ -149,3 +149,14 @@ def test_the_workflow_wrapper_refuses_a_template_before_snakemake_reads_it(tmp_p
                           capture_output=True, text=True, timeout=120)
     assert proc.returncode == 2 and "is code" in proc.stderr, proc.stderr[-2000:]
     assert not marker.exists()
+
+
+def test_the_estimate_uses_the_analysis_own_sizes():
+    """The config layer cannot import the analysis: its copies of the extension batch
+    size and the coupled state count must be the analysis's."""
+    from geardyn import config
+    from geardyn.analysis import record_extension
+    from geardyn.analysis.indicators import COUPLED_STATES
+
+    assert config.EXTENSION_LANES == record_extension.EXTENSION_LANES
+    assert config.COUPLED_BYTES == 8 * len(COUPLED_STATES)

@@ -24,6 +24,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Iterable, Mapping, Sequence
 
+from .commands import named_entry, upstream_datasets
+
 if TYPE_CHECKING:
     import xarray as xr
 
@@ -45,13 +47,11 @@ def load_config(config: str | Path | Mapping | None = None, overrides: Iterable[
     None (the schema defaults); then ``overrides`` (``"key.path=value"`` strings, the
     CLI's ``--set``) and ``values`` (``dynamics__omega=2.0``).  Invalid input raises
     :class:`geardyn.errors.ConfigError` naming the key, the value and what is allowed."""
-    import copy
-
     from .config import load_config as _load
 
     assignments = list(overrides) + _assignments(values)
-    if isinstance(config, Mapping):
-        return _load(None, assignments, updates=copy.deepcopy(dict(config)))
+    if isinstance(config, Mapping):   # load_config copies it: the caller's stays as it is
+        return _load(None, assignments, updates=config)
     return _load(config, assignments)
 
 
@@ -61,8 +61,6 @@ def _study(config, values) -> dict:
 
 def _upstream(stage, config, mesh_stiffness=None, friction_table=None) -> dict:
     """The upstream datasets ``stage`` reads for ``config``: those given, else computed."""
-    from .commands import upstream_datasets
-
     given = {"mesh_stiffness": mesh_stiffness, "friction_table": friction_table}
     return upstream_datasets(stage, config, {k: v for k, v in given.items() if v is not None})
 
@@ -128,13 +126,14 @@ def point(config=None, *, mesh_stiffness=None, friction_table=None, **values) ->
 def sweep(config=None, name: str | None = None, *, parameter: str | None = None,
           values: Sequence[float] | None = None, directions: Sequence[str] = ("up", "down"),
           fixed: Mapping[str, float] | None = None, chunks: Iterable[int] | None = None,
-          of: int | None = None, mesh_stiffness=None, friction_table=None, **config_values
-          ) -> xr.Dataset:
+          of: int | None = None, out: str | Path | None = None, mesh_stiffness=None,
+          friction_table=None, **config_values) -> xr.Dataset:
     """The bifurcation dataset of sweep ``name`` of the config, or of an ad-hoc sweep of
     ``parameter`` over evenly spaced ``values`` (start, stop, points) with ``fixed``
     scalars: integrated chunk by chunk with continuation, analysed (record extension
     included) and assembled as the workflow does (``datasets/bifurcation_<name>.nc``).
-    ``chunks``/``of``: only those chunks of ``of`` (default: every chunk of the sweep)."""
+    ``chunks``/``of``: only those chunks of ``of`` (default: every chunk of the sweep);
+    ``out``: also write the dataset there, with its title and provenance."""
     from .analysis.stage import ANALYSE_CHUNK, ASSEMBLE_SWEEP
     from .dynamics.chunks import chunk_range
     from .dynamics.stage import SWEEP_CHUNK
@@ -155,10 +154,7 @@ def sweep(config=None, name: str | None = None, *, parameter: str | None = None,
                                      "directions": list(directions), "set": dict(fixed or {}),
                                      "figure": "fig09", "panel": "z"}}
     study = _study(config, {**config_values, **extra})
-    if name not in study["sweeps"]:
-        raise ConfigError(f"sweep {name!r}: not in 'sweeps'; allowed: "
-                          f"{', '.join(study['sweeps']) or 'none'}")
-    spec = study["sweeps"][name]
+    spec = named_entry(study, "sweeps", name, "sweep")
     n = of or spec["chunks"]
     ks = list(chunks) if chunks is not None else list(range(n))
     up = _upstream(SWEEP_CHUNK, study, mesh_stiffness, friction_table)
@@ -172,7 +168,8 @@ def sweep(config=None, name: str | None = None, *, parameter: str | None = None,
                                             {**up, "chunk": c}, {}, sweep=name,
                                             chunk=f"{k:03d}")["indicators"])
     return ASSEMBLE_SWEEP.run(ASSEMBLE_SWEEP.config(study, sweep=name),
-                              {"chunks": pieces, "indicators": indicators}, {}, sweep=name,
+                              {"chunks": pieces, "indicators": indicators},
+                              {"bifurcation": out} if out else {}, sweep=name,
                               first_value=chunk_range(spec["points"], n, ks[0])[0])["bifurcation"]
 
 
@@ -181,15 +178,12 @@ def trajectory(config=None, case: str | None = None, *, mesh_stiffness=None,
     """The time history of case ``case`` of the config, or of the config's own parameter
     values (``case=None``; ``dynamics__omega=...``), as ``datasets/trajectory_<case>.nc``."""
     from .dynamics.stage import TRAJECTORY
-    from .errors import ConfigError
 
     if case is None:   # the config's own values, as an unplaced case
         case = "point"
         values = {**values, "cases__point": {"set": {}, "figure": "fig10", "panel": "z"}}
     study = _study(config, values)
-    if case not in study["cases"]:
-        raise ConfigError(f"case {case!r}: not in 'cases'; allowed: "
-                          f"{', '.join(study['cases']) or 'none'}")
+    named_entry(study, "cases", case, "case")
     up = _upstream(TRAJECTORY, study, mesh_stiffness, friction_table)
     _notice_compile()
     return TRAJECTORY.run(TRAJECTORY.config(study, case=case), up, {}, case=case)["trajectory"]

@@ -61,6 +61,18 @@ def cli_config(args) -> dict:
         raise ConfigError(f"--config {args.config}: cannot be read ({exc})") from None
 
 
+def named_entry(config: Mapping, key: str, name: str, option: str):
+    """The entry ``name`` of the config mapping at dotted ``key`` (``sweeps``,
+    ``model_variants.variants``), or a one-line error naming ``option`` and what is allowed."""
+    section = config
+    for part in key.split("."):
+        section = section[part]
+    if name not in section:
+        raise ConfigError(f"{option} {name!r}: not in '{key}'; allowed: "
+                          f"{', '.join(section) or 'none (the config has no ' + key + ')'}")
+    return section[name]
+
+
 def add_input_arguments(p: argparse.ArgumentParser, *names: str) -> None:
     """``--mesh-stiffness F`` etc.: upstream stage datasets a command may take."""
     for name in names:

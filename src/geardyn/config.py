@@ -261,10 +261,7 @@ def module_config(given: Mapping) -> dict:
     from .schema import schema_sections
 
     sections = schema_sections()
-    study = {k: copy.deepcopy(v) for k, v in dict(given).items() if k in sections}
-    validate_config(study)
-    check_cost(study)
-    return study
+    return load_config(updates={k: v for k, v in dict(given).items() if k in sections})
 
 
 def at_resolution(config: Mapping, sweeps: Iterable[str], resolution: Mapping) -> dict:
@@ -294,7 +291,11 @@ MAX_PART_STEPS = 2.0e12
 record extended to the last length), ~6 h of one core at the kernel's ~10 ns per step."""
 MAX_RECORD_BYTES = 8 << 30
 """Largest record one job may hold in memory without ``allow_large`` (8 GiB)."""
-EXTENSION_LANES = 64   # values one record-extension batch holds (analysis.record_extension)
+EXTENSION_LANES = 64
+"""Values one record-extension batch holds: the value of
+:data:`geardyn.analysis.record_extension.EXTENSION_LANES`, which this layer may not import
+(tests/test_hostile_config.py checks they agree)."""
+COUPLED_BYTES = 6 * 8   # the coupled states of one Poincaré point, float64 each
 
 
 def _values(n_points: int, directions) -> int:
@@ -313,6 +314,11 @@ def _extension(values: int, lengths, steps_per_period: int) -> int:
     return values * (max(lengths) if lengths else 0) * steps_per_period
 
 
+def _extension_bytes(lengths) -> int:
+    """The records one record-extension batch holds at the last length."""
+    return EXTENSION_LANES * max(lengths or [0]) * COUPLED_BYTES
+
+
 def cost_estimate(config: Mapping) -> list[dict]:
     """The integration work of each part of a validated study, worst case: ``part``,
     ``steps`` (RK4 steps summed over trajectories, record extension of every value to the
@@ -327,7 +333,7 @@ def cost_estimate(config: Mapping) -> list[dict]:
                * (1 + sw["chunks"] * sw["chains"] * sw["overlap"] / sw["points"]) for s, sw in sweeps.items()}
         top = max(per, key=per.get)
         values = sum(per.values())
-        extension = EXTENSION_LANES * max(ext or [0]) * 6 * 8
+        extension = _extension_bytes(ext)
         chunk = max(_values(sw["points"], sw["directions"]) / sw["chunks"]
                     for sw in sweeps.values()) * solver["recorded_periods"] * 10 * 8
         parts.append({"part": "sweeps", "steps": values * _steps_per_value(solver)
@@ -348,15 +354,15 @@ def cost_estimate(config: Mapping) -> list[dict]:
         values = _values(spec["inner"]["points"], spec["inner"]["directions"]) * spec["outer"]["points"]
         parts.append({"part": f"maps.{name}", "steps": values * _steps_per_value(solver)
                       + _extension(values, spec["extend_record"], n),
-                      "record_bytes": EXTENSION_LANES * max(spec["extend_record"] or [0]) * 6 * 8,
+                      "record_bytes": _extension_bytes(spec["extend_record"]),
                       "driver": f"maps.{name}.inner.points x maps.{name}.outer.points ({values} "
                                 "values) and maps.{name}.extend_record"})
     for name, spec in config.get("basins", {}).items():
         states = spec["x"]["points"] * spec["y"]["points"] + spec["samples"]["points"]
         parts.append({"part": f"basins.{name}", "steps": states * _steps_per_value(
             solver, spec["transient_periods"], spec["recorded_periods"]),
-            # one job holds every state's coupled Poincaré points (6 float64 per period)
-            "record_bytes": states * spec["recorded_periods"] * 6 * 8,
+            # one job holds every state's coupled Poincaré points
+            "record_bytes": states * spec["recorded_periods"] * COUPLED_BYTES,
             "driver": f"basins.{name}.x.points x basins.{name}.y.points + "
                       f"basins.{name}.samples.points ({states} states) x "
                       f"(basins.{name}.transient_periods + recorded_periods) x "
@@ -369,7 +375,7 @@ def cost_estimate(config: Mapping) -> list[dict]:
         parts.append({"part": "model_variants", "steps": values * _steps_per_value(
             solver, mv["transient_periods"], mv["recorded_periods"])
             + _extension(values, mv["extend_record"], n),
-            "record_bytes": EXTENSION_LANES * max(mv["extend_record"] or [0]) * 6 * 8,
+            "record_bytes": _extension_bytes(mv["extend_record"]),
             "driver": "model_variants.points x model_variants.variants x model_variants.sweeps"})
     cal = config.get("calibration", {})
     names = [s for s in cal.get("sweeps", []) if s in sweeps]
@@ -382,8 +388,8 @@ def cost_estimate(config: Mapping) -> list[dict]:
             cal["refine"]["max_evaluations"]
         parts.append({"part": "calibration", "steps": cal["design_points"] * evaluation(cal["coarse"])
                       + fine_evaluations * evaluation(cal["fine"]),
-                      "record_bytes": EXTENSION_LANES * max(cal["coarse"]["extend_record"]
-                                                            + cal["fine"]["extend_record"] or [0]) * 48,
+                      "record_bytes": _extension_bytes(cal["coarse"]["extend_record"]
+                                                       + cal["fine"]["extend_record"]),
                       "driver": "calibration.design_points x calibration.coarse, and "
                                 "calibration.refine x calibration.fine"})
     return parts

@@ -156,15 +156,15 @@ def read_config_file(path: str | Path) -> dict:
     import stat
 
     try:
-        mode = os.stat(path).st_mode
-        if stat.S_ISDIR(mode):
+        st = os.stat(path)
+        if stat.S_ISDIR(st.st_mode):
             raise ConfigError(f"config file {path}: is a directory; allowed: a YAML file")
-        if not stat.S_ISREG(mode):
+        if not stat.S_ISREG(st.st_mode):
             raise ConfigError(f"config file {path}: not a regular file (a device, FIFO or "
                               "socket); allowed: a YAML file")
-        if os.stat(path).st_size > MAX_CONFIG_BYTES:
-            raise ConfigError(f"config file {path}: {os.stat(path).st_size} bytes; allowed: at "
-                              f"most {MAX_CONFIG_BYTES} bytes (a study config is a few kB)")
+        if st.st_size > MAX_CONFIG_BYTES:
+            raise ConfigError(f"config file {path}: {st.st_size} bytes; allowed: at most "
+                              f"{MAX_CONFIG_BYTES} bytes (a study config is a few kB)")
         with open(path, encoding="utf-8") as fh:
             text = fh.read(MAX_CONFIG_BYTES + 1)
     except OSError as exc:

@@ -41,7 +41,7 @@ import stat
 import subprocess
 import sys
 import tempfile
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
 from importlib import metadata
 from pathlib import Path
 from typing import Iterable, Mapping
@@ -334,11 +334,11 @@ class Verification:
 
     @property
     def ok(self) -> bool:
-        return not (self.changed or self.missing or self.extra or self.malformed
-                    or self.wrong_sums or self.unlike_manifest or self.not_regular
-                    or self.outside or self.duplicated or self.not_in_manifest
-                    or self.not_in_sums or self.unreadable or self.manifest_problem
-                    or not self.signature_ok)
+        """No problem found: every field but the verified list and the signature's text is
+        a kind of problem (so a field added for a new check counts without more code)."""
+        quiet = {"directory", "verified", "signature", "signature_ok"}
+        return self.signature_ok and not any(getattr(self, f.name) for f in fields(self)
+                                             if f.name not in quiet)
 
     @property
     def listed(self) -> int:

@@ -4,8 +4,7 @@ the workflow uses."""
 from __future__ import annotations
 
 from ..commands import (add_command, add_config_arguments, add_input_arguments, cli_config,
-                        upstream_datasets)
-from ..errors import ConfigError
+                        named_entry, upstream_datasets)
 from .stage import STAGE
 
 UPSTREAM = ("mesh_stiffness", "friction_table")
@@ -23,9 +22,7 @@ def register(sub) -> None:
 
 def run_basins(args) -> int:
     config = cli_config(args)
-    if args.basin not in config["basins"]:
-        raise ConfigError(f"--basin {args.basin!r}: not in 'basins'; allowed: "
-                          f"{', '.join(config['basins']) or 'none (the config has no basins)'}")
+    named_entry(config, "basins", args.basin, "--basin")
     up = upstream_datasets(STAGE, config, {n: getattr(args, n) for n in UPSTREAM})
     ds = STAGE.run(STAGE.config(config, basin=args.basin), up, {"basins": args.out},
                    basin=args.basin)["basins"]

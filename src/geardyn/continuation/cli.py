@@ -3,7 +3,8 @@
 
 from __future__ import annotations
 
-from ..commands import cli_config, positive, print_json, stage_command, upstream_datasets
+from ..commands import (cli_config, named_entry, positive, print_json, stage_command,
+                        upstream_datasets)
 from ..dynamics.cli import UPSTREAM
 from .stage import CONTINUATION
 
@@ -45,10 +46,8 @@ def run_orbit(args) -> int:
 
 
 def run_continue(args) -> int:
-    from ..dynamics.cli import _named
-
     config = cli_config(args)
-    _named(config, "sweeps", args.sweep, "--sweep")
+    named_entry(config, "sweeps", args.sweep, "--sweep")
     CONTINUATION.run(CONTINUATION.config(config, sweep=args.sweep), _inputs(args, config),
                      {"continuation": args.out}, sweep=args.sweep, max_period=args.max_period)
     return 0

@@ -4,8 +4,8 @@ sweeps, the analysis) stages without Snakemake, through the same entry points.""
 from __future__ import annotations
 
 from ..errors import ConfigError
-from ..commands import (cli_config, non_negative, positive, print_json, stage_command,
-                        upstream_datasets)
+from ..commands import (cli_config, named_entry, non_negative, positive, print_json,
+                        stage_command, upstream_datasets)
 from .stage import SWEEP_CHUNK, TRAJECTORY
 
 UPSTREAM = ("mesh_stiffness", "friction_table")
@@ -36,20 +36,11 @@ def _inputs(args, config) -> dict:
     return upstream_datasets(SWEEP_CHUNK, config, vars(args))
 
 
-def _named(config, key: str, name: str, option: str) -> None:
-    if name not in config[key]:
-        raise ConfigError(f"{option} {name!r}: not in '{key}'; allowed: "
-                          f"{', '.join(config[key]) or 'none (the config has no ' + key + ')'}")
-
-
 def run_sweep(args) -> int:
     from ..api import sweep
-    from ..io import write_dataset
-    from ..analysis.stage import ASSEMBLE_SWEEP
 
     config = cli_config(args)
-    _named(config, "sweeps", args.sweep, "--sweep")
-    spec = config["sweeps"][args.sweep]
+    spec = named_entry(config, "sweeps", args.sweep, "--sweep")
     n = args.of or spec["chunks"]
     if n > spec["points"]:
         raise ConfigError(f"--of {n}: more chunks than the {spec['points']} points of sweep "
@@ -58,13 +49,8 @@ def run_sweep(args) -> int:
         raise ConfigError(f"--chunk {args.chunk}: allowed: 0 to {n - 1} (--of {n})")
     ks = [args.chunk] if args.chunk is not None else list(range(n))
     up = _inputs(args, config)
-    ds = sweep(config, args.sweep, chunks=ks, of=n, mesh_stiffness=up.get("mesh_stiffness"),
-               friction_table=up.get("friction_table"))
-    from ..dynamics.slices import solver_settings
-
-    slice_ = ASSEMBLE_SWEEP.config(config, sweep=args.sweep)
-    write_dataset(ds, args.out, title=ASSEMBLE_SWEEP.title("bifurcation", sweep=args.sweep),
-                  config=slice_, solver=solver_settings(slice_))
+    ds = sweep(config, args.sweep, chunks=ks, of=n, out=args.out,
+               mesh_stiffness=up.get("mesh_stiffness"), friction_table=up.get("friction_table"))
     agree = 100 * float(ds["indicators_agree"].mean())
     n_values = ds.sizes[ds.attrs["parameter"]]
     print(f"sweep {args.sweep}: {n_values} values x {ds.sizes['direction']} "
@@ -87,7 +73,7 @@ def run_point(args) -> int:
 
 def run_trajectory(args) -> int:
     config = cli_config(args)
-    _named(config, "cases", args.case, "--case")
+    named_entry(config, "cases", args.case, "--case")
     TRAJECTORY.run(TRAJECTORY.config(config, case=args.case), _inputs(args, config),
                    {"trajectory": args.out}, case=args.case)
     print(args.out)

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from ..errors import ConfigError
 from ..commands import (add_command, add_config_arguments, add_input_arguments, cli_config,
-                        non_negative, upstream_datasets)
+                        named_entry, non_negative, upstream_datasets)
 from .stage import ASSEMBLE_MAP, MAP_TILE
 
 UPSTREAM = ("mesh_stiffness", "friction_table")
@@ -28,10 +28,7 @@ def run_map(args) -> int:
     from .grid import tiles
 
     config = cli_config(args)
-    if args.map not in config["maps"]:
-        raise ConfigError(f"--map {args.map!r}: not in 'maps'; allowed: "
-                          f"{', '.join(config['maps']) or 'none (the config has no maps)'}")
-    spec = config["maps"][args.map]
+    spec = named_entry(config, "maps", args.map, "--map")
     for option, value, top in (("--block", args.block, spec["outer"]["blocks"]),
                                ("--chunk", args.chunk, spec["inner"]["chunks"])):
         if value is not None and value >= top:

@@ -3,8 +3,7 @@ the stage's entry point."""
 
 from __future__ import annotations
 
-from ..commands import cli_config, stage_command, upstream_datasets
-from ..errors import ConfigError
+from ..commands import cli_config, named_entry, stage_command, upstream_datasets
 from .stage import MODEL_VARIANT
 
 UPSTREAM = ("mesh_stiffness", "friction_table")
@@ -23,10 +22,7 @@ def run_model_variant(args) -> int:
     from pathlib import Path
 
     config = cli_config(args)
-    variants = config["model_variants"]["variants"]
-    if args.variant not in variants:
-        raise ConfigError(f"--variant {args.variant!r}: not in 'model_variants.variants'; "
-                          f"allowed: {', '.join(variants) or 'none'}")
+    named_entry(config, "model_variants.variants", args.variant, "--variant")
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     paths = [str(out / f"{s}.nc") for s in config["model_variants"]["sweeps"]]
